@@ -103,7 +103,7 @@ void Solver::progress_tick() {
 }
 
 size_t Solver::memory_bytes() const {
-  size_t b = dist_.data.capacity() * sizeof(uint16_t) + store_.bytes() + table_.bytes() + ll_.bytes() + queues_.bytes();
+  size_t b = dist_.data.bytes() + store_.bytes() + table_.bytes() + ll_.bytes() + queues_.bytes();
   b += nodes_.size() * sizeof(CTNode) + undo_.capacity() * sizeof(Undo) + mdd_cache_bytes_;
   b += stats_.hl_generated * 64;  // constraints, deltas and conflict lists, roughly
   return b;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "weecbs/big_buffer.hpp"
 #include "weecbs/grid.hpp"
 
 namespace weecbs {
@@ -16,7 +17,7 @@ struct DistanceTables {
   static constexpr uint16_t kUnreachable = 0xFFFF;
   static constexpr uint16_t kMaxDist = 0xFFFE;
   int cells = 0;
-  std::vector<uint16_t> data;  // agent-major: data[a * cells + c]
+  BigBuffer<uint16_t> data;  // agent-major: data[a * cells + c]
 
   const uint16_t* of(int agent) const { return data.data() + static_cast<size_t>(agent) * cells; }
 };
