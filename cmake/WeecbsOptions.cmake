@@ -12,6 +12,7 @@ option(WEECBS_BUILD_VIEWER "Build the ImGui viewer" ON)
 option(WEECBS_BUILD_TESTS "Build the tests" ON)
 option(WEECBS_BUILD_BENCH "Build the benchmarks" ON)
 option(WEECBS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WEECBS_FUZZ "Build the libFuzzer targets tests/fuzz (clang only; implies WEECBS_SANITIZE)" OFF)
 option(WEECBS_NO_HOOKS "Compile the solver without observer hooks (cost measurements only)" OFF)
 # The MovingAI benchmark (maps/, scen-random/, scen-even/) is read in place, never copied:
 # -DWEECBS_BENCH_DIR, else $WEECBS_BENCH_DIR, else ../shared/mapf-bench next to the checkout.
@@ -32,9 +33,17 @@ add_library(weecbs_flags INTERFACE)
 target_compile_options(weecbs_flags INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>
   $<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU,Clang>>:-O3>)
+if(WEECBS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "WEECBS_FUZZ needs clang with libFuzzer (Debian: clang-14 libclang-rt-14-dev): "
+                        "-DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 (scripts/fuzz.sh does this)")
+  endif()
+  set(WEECBS_SANITIZE ON)  # the fuzzers run under ASan + UBSan; every project target gets coverage
+  target_compile_options(weecbs_flags INTERFACE -fsanitize=fuzzer-no-link -g)
+endif()
 if(WEECBS_SANITIZE)
-  target_compile_options(weecbs_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(weecbs_flags INTERFACE -fsanitize=address,undefined)
+  target_compile_options(weecbs_flags INTERFACE -fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(weecbs_flags INTERFACE -fsanitize=address,undefined,float-cast-overflow)
 endif()
 if(WEECBS_NO_HOOKS)
   target_compile_definitions(weecbs_flags INTERFACE WEECBS_NO_HOOKS=1)

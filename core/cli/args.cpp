@@ -31,6 +31,7 @@ long long parse_int(const std::string& flag, const std::string& v) {
 std::string usage() {
   return "usage: weecbs --map M.map --scen S.scen --agents K [options]\n"
          "       weecbs validate --map M.map --scen S.scen --agents K --paths P.txt [--cost C --lb LB --suboptimality W]\n"
+         "       weecbs trace-info FILE.json   check a trace file and print what it holds\n"
          "solver:\n"
          "  -m, --map FILE            MovingAI map\n"
          "  -a, --scen FILE           MovingAI scen (the first K rows are the agents)\n"
@@ -62,6 +63,13 @@ std::string usage() {
 CliArgs parse_args(const std::vector<std::string>& argv) {
   CliArgs a;
   size_t i = 0;
+  if (!argv.empty() && argv[0] == "trace-info") {
+    if (argv.size() == 2 && (argv[1] == "-h" || argv[1] == "--help")) return a.command = Command::Help, a;
+    if (argv.size() != 2 || argv[1].empty()) throw UsageError("trace-info needs exactly one trace file: weecbs trace-info FILE.json");
+    a.command = Command::TraceInfo;
+    a.trace_file = argv[1];
+    return a;
+  }
   if (!argv.empty() && argv[0] == "validate") a.command = Command::Validate, i = 1;
   bool cbspp = false, wh_given = false;
   for (; i < argv.size(); ++i) {

@@ -9,7 +9,7 @@
 
 namespace weecbs {
 
-enum class Command { Solve, Validate, Help, Version };
+enum class Command { Solve, Validate, TraceInfo, Help, Version };
 
 struct CliArgs {
   Command command = Command::Solve;
@@ -19,7 +19,7 @@ struct CliArgs {
   std::string stats_file, paths_file;
   bool quiet = false;
   // trace output
-  std::string trace_file;
+  std::string trace_file;             // also the file of trace-info
   std::string trace_format = "json";  // json | chrome
   long long trace_pops = -1;          // -1 all, 0 none, N first N per search
   long long trace_max_events = -1;    // -1 unlimited

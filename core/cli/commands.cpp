@@ -1,6 +1,9 @@
 #include "commands.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 
@@ -17,8 +20,24 @@ namespace weecbs {
 
 static int exit_code(Status s) { return s == Status::Solved ? 0 : 3; }
 
+// Output files are written after the solve: refuse a path that cannot be written before
+// spending the time limit (exit 2 naming the file, not an internal error at the end).
+static void check_writable(const std::string& path, const char* what) {
+  if (path.empty()) return;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path, 0, 0, std::string("is a folder, not a ") + what + " file");
+  fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  if (!fs::is_directory(dir, ec)) throw InputError(path, 0, 0, std::string("cannot write the ") + what + " file: folder " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0) throw InputError(path, 0, 0, std::string("cannot write the ") + what + " file: folder " + dir.string() + " is not writable");
+}
+
 int run_solve(const CliArgs& a, std::ostream& out, std::ostream& err) {
   Instance inst = load_instance(a.map, a.scen, a.agents);
+  check_writable(a.stats_file, "stats");
+  check_writable(a.paths_file, "paths");
+  check_writable(a.trace_file, "trace");
   std::unique_ptr<TraceRecorder> trace;
   if (!a.trace_file.empty()) {
     TraceOptions to;
@@ -54,6 +73,8 @@ int run_solve(const CliArgs& a, std::ostream& out, std::ostream& err) {
 
 int run_validate(const CliArgs& a, std::ostream& out, std::ostream&) {
   Instance inst = load_instance(a.map, a.scen, a.agents);
+  std::error_code ec;
+  if (std::filesystem::is_directory(a.paths_file, ec)) throw InputError(a.paths_file, 0, 0, "is a folder, not a paths file");
   std::ifstream in(a.paths_file, std::ios::binary);
   if (!in) throw InputError(a.paths_file, 0, 0, "cannot open paths file");
   auto paths = read_paths(in, a.paths_file, inst.grid, inst.agents());
@@ -72,6 +93,24 @@ int run_validate(const CliArgs& a, std::ostream& out, std::ostream&) {
   return 3;
 }
 
+int run_trace_info(const CliArgs& a, std::ostream& out) {
+  const TraceData d = read_trace(a.trace_file);  // TraceError (exit 2) names the file and the problem
+  const SolverOptions& o = d.params.solver;
+  const Stats& s = d.result.stats;
+  int64_t expanded = 0;
+  for (const TraceNode& n : d.nodes) expanded += n.expansion >= 0;
+  out << "trace " << a.trace_file << ": version " << d.format_version << (d.solver_version.empty() ? "" : ", " + d.solver_version) << "\n"
+      << "instance: map " << d.map_name << " (" << d.grid.width << "x" << d.grid.height << "), scen " << d.scen_name << ", " << d.agents() << " agents\n"
+      << "params: " << to_string(o.high_level) << " " << to_string(o.policy.kind) << " w_so=" << o.policy.w_so << " w_h=" << o.policy.w_h
+      << " r=" << o.policy.r << " heuristic=" << d.params.heuristic << "\n"
+      << "recorded: " << d.nodes.size() << " CT nodes (" << expanded << " expanded), " << d.searches.size() << " searches, " << d.pops.size() << " pops\n"
+      << "result: " << to_string(s.status) << " cost=" << s.cost << " lb=" << s.lb << " runtime=" << s.runtime_s << "s\n";
+  if (d.truncation.any())
+    out << "truncated: pops_dropped=" << d.truncation.pops_dropped << " searches_dropped=" << d.truncation.searches_dropped
+        << " nodes_dropped=" << d.truncation.nodes_dropped << " events_dropped=" << d.truncation.events_dropped << "\n";
+  return 0;
+}
+
 int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
   try {
     std::vector<std::string> args(argv + 1, argv + argc);
@@ -84,6 +123,7 @@ int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err) {
       out << "weecbs " << WEECBS_VERSION << "\n";
       return 0;
     }
+    if (a.command == Command::TraceInfo) return run_trace_info(a, out);
     return a.command == Command::Validate ? run_validate(a, out, err) : run_solve(a, out, err);
   } catch (const UsageError& e) {
     err << "weecbs: " << e.what() << "\n";

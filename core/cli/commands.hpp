@@ -9,6 +9,7 @@ namespace weecbs {
 
 int run_solve(const CliArgs& a, std::ostream& out, std::ostream& err);
 int run_validate(const CliArgs& a, std::ostream& out, std::ostream& err);
+int run_trace_info(const CliArgs& a, std::ostream& out);
 int run_cli(int argc, char** argv, std::ostream& out, std::ostream& err);
 
 }  // namespace weecbs

@@ -1,5 +1,6 @@
 #include "weecbs/grid.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -95,6 +96,8 @@ Grid parse_map(std::istream& in, const std::string& filename) {
 }
 
 Grid load_map(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, 0, "is a folder, not a map file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, 0, "cannot open map file");
   return parse_map(in, path);

@@ -1,6 +1,7 @@
 #include "weecbs/instance.hpp"
 
 #include <charconv>
+#include <filesystem>
 #include <fstream>
 #include <unordered_map>
 
@@ -137,6 +138,8 @@ void check_instance(const Instance& inst) {
 
 Instance load_instance(const std::string& map_path, const std::string& scen_path, int k) {
   Grid g = load_map(map_path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(scen_path, ec)) throw InputError(scen_path, 0, 0, "is a folder, not a scen file");
   std::ifstream in(scen_path, std::ios::binary);
   if (!in) throw InputError(scen_path, 0, 0, "cannot open scen file");
   auto rows = parse_scen(in, scen_path, g);

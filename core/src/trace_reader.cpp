@@ -3,6 +3,7 @@
 // a document tree. Every problem becomes a TraceError naming the file and where.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -111,9 +112,10 @@ class Dom {
 
 class Reader : public nlohmann::json_sax<json> {
  public:
-  // max_id: ids above it cannot be real (every node or search takes more than a byte of the
-  // file), so a small file cannot make the reader allocate gigabytes.
-  Reader(TraceData& d, std::string file, int64_t max_id) : d_(d), file_(std::move(file)), max_id_(max_id) {}
+  // size: of the whole text. Ids above it cannot be real (every node or search takes more
+  // than a byte of the file), so a small file cannot make the reader allocate gigabytes.
+  Reader(TraceData& d, std::string file, size_t size)
+      : d_(d), file_(std::move(file)), size_(size), max_id_(std::min<int64_t>(100000000, static_cast<int64_t>(size))) {}
 
   // --- SAX callbacks ---
   bool null() override { return scalar(json(nullptr)); }
@@ -226,7 +228,7 @@ class Reader : public nlohmann::json_sax<json> {
   }
   bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& ex) override {
     std::string msg = ex.what();
-    if (msg.find("unexpected end of input") != std::string::npos) fail(file_, "byte " + std::to_string(pos), "the trace is truncated (unexpected end of file)");
+    if (msg.find("unexpected end of input") != std::string::npos || pos >= size_) fail(file_, "byte " + std::to_string(pos), "the trace is truncated (unexpected end of file)");
     fail(file_, "byte " + std::to_string(pos), "malformed JSON: " + msg);
   }
 
@@ -577,6 +579,7 @@ class Reader : public nlohmann::json_sax<json> {
   std::vector<Constraint> cons_;
   std::vector<TraceDelta> deltas_;
   // pops
+  size_t size_ = 0;
   int64_t max_id_ = 100000000;
   bool want_pops_ = false, pops_mode_ = false;
   bool ev_has_pops_ = false;  // the current event has "pops": they are d_.pops[ev_pop_begin_, ev_pop_end_)
@@ -610,7 +613,7 @@ class Reader : public nlohmann::json_sax<json> {
 
 TraceData read_trace_string(const std::string& text, const std::string& name) {
   TraceData d;
-  Reader r(d, name, std::min<int64_t>(100000000, static_cast<int64_t>(text.size())));
+  Reader r(d, name, text.size());
   if (text.empty()) throw TraceError(name + ": empty file (not a trace)");
   nlohmann::json::sax_parse(text, &r, nlohmann::json::input_format_t::json, true);
   r.finish();
@@ -618,6 +621,8 @@ TraceData read_trace_string(const std::string& text, const std::string& name) {
 }
 
 TraceData read_trace(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw TraceError(path + ": is a folder, not a trace file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw TraceError(path + ": cannot open the trace");
   std::ostringstream ss;

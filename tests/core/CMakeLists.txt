@@ -11,3 +11,8 @@ catch_discover_tests(weecbs-core-tests TEST_PREFIX "core." PROPERTIES TIMEOUT 30
 add_test(NAME core.trace_schema
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/trace_schema_test.sh $<TARGET_FILE:weecbs> ${PROJECT_SOURCE_DIR}/docs/trace.schema.json ${WEECBS_BENCH_DIR})
 set_tests_properties(core.trace_schema PROPERTIES TIMEOUT 120)
+
+# The real binary on bad files and flags (exit 2 + message) and on its limits (exit 3 + status).
+add_test(NAME core.cli_e2e
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_e2e_test.sh $<TARGET_FILE:weecbs> ${PROJECT_SOURCE_DIR} ${WEECBS_BENCH_DIR} $<BOOL:${WEECBS_SANITIZE}>)
+set_tests_properties(core.cli_e2e PROPERTIES TIMEOUT 300)

@@ -119,6 +119,20 @@ TEST_CASE("cli: bad input and usage exit 2 with a message naming the problem", "
       {{"-m", small_map, "-a", S, "-k", "3"}, "but " },
       {{"validate", "-m", M, "-a", S, "-k", "2", "--paths", missing_agent}, "no path for agent 1"},
       {{"validate", "-m", M, "-a", S, "-k", "2"}, "validate needs --paths"},
+      {{"-m", M, "-a", S, "-k", "3", "--wh", "nan"}, "--wh needs a number, got 'nan'"},
+      {{"-m", M, "-a", S, "-k", "3", "--r", "nan"}, "--r needs a number or 'inf', got 'nan'"},
+      {{"-m", M, "-a", S, "-k", "3", "-w", "-1"}, "-w must be >= 1"},
+      {{"-m", M, "-a", S, "-k", "3", "--low-level", "wo", "--wh", "0.5", "-w", "2"}, "--wh must be >= 1"},
+      {{"-m", M, "-a", S, "-k", "3", "--memory-limit", "0"}, "--memory-limit must be >= 1"},
+      {{"-m", M, "-a", S, "-k", "3", "--node-limit", "-4"}, "--node-limit must be >= 1"},
+      {{"-m", testing::temp_path(""), "-a", S, "-k", "3"}, "is a folder, not a map file"},
+      {{"-m", M, "-a", S, "-k", "3", "--stats", "/nonexistent/dir/s.csv"}, "cannot write the stats file: folder /nonexistent/dir does not exist"},
+      {{"-m", M, "-a", S, "-k", "3", "--paths", testing::temp_path("")}, "is a folder, not a paths file"},
+      {{"trace-info"}, "trace-info needs exactly one trace file"},
+      {{"trace-info", "a.json", "b.json"}, "trace-info needs exactly one trace file"},
+      {{"trace-info", empty}, "empty file (not a trace)"},
+      {{"trace-info", garbage}, "malformed JSON"},
+      {{"trace-info", "/nonexistent/t.json"}, "cannot open the trace"},
   };
   for (const Bad& b : cases) {
     std::string joined;
@@ -130,6 +144,23 @@ TEST_CASE("cli: bad input and usage exit 2 with a message naming the problem", "
     CHECK(r.out.empty());
   }
   REQUIRE(cases.size() >= 20);
+}
+
+TEST_CASE("cli: trace-info reads a trace and reports what it holds", "[cli][trace]") {
+  const std::string t = testing::temp_path("cli-trace.json");
+  REQUIRE(cli({"-m", M, "-a", S, "-k", "10", "--quiet", "--trace", t}).code == 0);
+  Run r = cli({"trace-info", t});
+  REQUIRE(r.code == 0);
+  REQUIRE_THAT(r.out, Contains("version 1.0") && Contains("10 agents") && Contains("result: solved"));
+  std::string text = slurp(t);
+  testing::write_temp("cli-trace-v3.json", text.replace(text.find("\"version\":\"1.0\""), 15, "\"version\":\"3.1\""));
+  Run v = cli({"trace-info", testing::temp_path("cli-trace-v3.json")});
+  CHECK(v.code == 2);
+  CHECK_THAT(v.err, Contains("cli-trace-v3.json: version: trace format version 3.1 is not supported"));
+  testing::write_temp("cli-trace-cut.json", slurp(t).substr(0, 700));
+  Run c = cli({"trace-info", testing::temp_path("cli-trace-cut.json")});
+  CHECK(c.code == 2);
+  CHECK_THAT(c.err, Contains("cli-trace-cut.json: byte") && Contains("the trace is truncated"));
 }
 
 TEST_CASE("cli: help and version", "[cli]") {

@@ -125,6 +125,22 @@ TEST_CASE("trace: round trip matches stats and solution on several instances", "
     }
     REQUIRE(t.file.pops.g == t.live.pops.g);
     REQUIRE(t.file.pops.focal == t.live.pops.focal);
+    // the live model written with write_trace reads back as the same run
+    std::ostringstream out;
+    write_trace(t.live, out);
+    TraceData again = read_trace_string(out.str(), "live.json");
+    REQUIRE(again.nodes.size() == t.live.nodes.size());
+    REQUIRE(again.expansions == t.live.expansions);
+    REQUIRE(again.solution_node == t.live.solution_node);
+    REQUIRE(again.pops.cell == t.live.pops.cell);
+    REQUIRE(again.pops.f_focal == t.live.pops.f_focal);
+    REQUIRE(spans(again.paths_at(again.solution_node)) == t.paths);
+    REQUIRE(again.result.stats.ll_expanded == t.stats.ll_expanded);
+    for (size_t n = 0; n < again.nodes.size(); ++n) {
+      REQUIRE(again.nodes[n].status == t.live.nodes[n].status);
+      REQUIRE(again.nodes[n].split.t == t.live.nodes[n].split.t);
+      REQUIRE(again.nodes[n].chosen_from == t.live.nodes[n].chosen_from);
+    }
   }
 }
 
@@ -192,4 +208,47 @@ TEST_CASE("trace: malformed and truncated traces give clear errors", "[trace][ba
   bad_kind.replace(bad_kind.find("\"e\":\"node\""), 10, "\"e\":\"nope\"");
   CHECK_THAT(read_error(bad_kind), Contains("unknown event type 'nope'"));
   CHECK_THROWS_WITH(read_trace("/nonexistent/trace.json"), Contains("cannot open"));
+}
+
+TEST_CASE("trace: a run that stopped while planning the root still loads", "[trace][bad]") {
+  // Prioritized planning on the corridor swap: the second agent has no path, so the run
+  // ends (no_solution) before the root node is complete and recorded.
+  Instance inst = load_instance(testing::source_path("maps/corridor-swap.map"), testing::source_path("maps/corridor-swap.scen"), 2);
+  SolverOptions o;
+  o.high_level = HighLevel::PP;
+  Traced t = run_traced(inst, o, "pp-fail.json");
+  REQUIRE(t.stats.status == Status::NoSolution);
+  REQUIRE(t.file.finished);
+  REQUIRE(t.file.result.status == Status::NoSolution);
+  REQUIRE(t.file.searches.size() == 2);
+  REQUIRE(t.file.nodes.size() == 1);
+  CHECK(!t.file.nodes[0].recorded);
+  CHECK(t.file.paths_at(0).size() == 2);
+}
+
+TEST_CASE("trace: wrong JSON types and out-of-range numbers are errors, not casts", "[trace][bad]") {
+  const std::string good = slurp(testing::source_path("tests/fuzz/corpus/trace/corridor-eecbs.json"));
+  REQUIRE_NOTHROW(read_trace_string(good, "t.json"));
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    const size_t p = s.find(from);
+    REQUIRE(p != std::string::npos);
+    return read_error(s.replace(p, from.size(), to));
+  };
+  CHECK_THAT(with("\"width\":7", "\"width\":7.5"), Contains("instance") && Contains("\"width\" has the wrong type or is out of range: 7.5"));
+  CHECK_THAT(with("\"width\":7", "\"width\":1e300"), Contains("\"width\" has the wrong type or is out of range"));
+  CHECK_THAT(with("\"width\":7", "\"width\":99999999999"), Contains("\"width\" has the wrong type or is out of range"));
+  CHECK_THAT(with("\"seed\":0", "\"seed\":-1"), Contains("params") && Contains("\"seed\""));
+  CHECK_THAT(with("\"heuristic\":\"wdg\"", "\"heuristic\":5"), Contains("\"heuristic\" has the wrong type"));
+  CHECK_THAT(with("\"cell\":[7,", "\"cell\":[7e99,"), Contains("event 1: pops: column 'cell' needs 32-bit integers"));
+  CHECK_THAT(with("\"n\":7,", "\"n\":-7,"), Contains("pops: 'n' must be a count"));
+  CHECK_THAT(with("\"pops\":[{", "\"pops\":{\"a\":[{"), Contains("\"pops\" must be an array of chunks"));
+  CHECK_THAT(with("\"id\":0,\"node\":0", "\"id\":99999999,\"node\":0"), Contains("bad CT node id 99999999"));  // no 10 GB allocation
+  CHECK_THAT(with("\"format\":\"weecbs-trace\"", "\"format\":[[[[[[[[[[]]]]]]]]]]"), Contains("not a weecbs trace (format is array)"));
+  CHECK_THAT(with("\"events\":[", "\"instance\":{},\"events\":["), Contains("\"instance\" appears twice at the top level"));
+  // the reader's pop ranges come from the file's "pops" only: keys that look internal are ignored
+  const TraceData d = read_trace_string(good.substr(0, good.find("\"e\":\"search\"")) + "\"__pop_begin\":5000000,\"__pop_end\":5000009," +
+                                            good.substr(good.find("\"e\":\"search\"")), "t.json");
+  for (int s = 0; s < static_cast<int>(d.searches.size()); ++s)
+    REQUIRE(d.pops_of(s).begin + d.pops_of(s).count <= d.pops.size());
 }
