@@ -11,8 +11,9 @@ sdl_prefix="$cache/sdl2-wasm"
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 
-# 1. Packages: emscripten (3.1.6), chromium for the browser tests, node/npm for playwright-core.
-packages=(emscripten chromium cmake make dpkg-dev fonts-dejavu-core nodejs npm python3)
+# 1. Packages: emscripten (3.1.6), chromium for the browser tests, node/npm for playwright-core,
+#    GNU time for the benchmark (scripts/bench-web.sh).
+packages=(emscripten chromium cmake make dpkg-dev fonts-dejavu-core nodejs npm python3 time)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -52,12 +53,22 @@ else
   echo "setup-web: SDL2 wasm built in $(( $(date +%s) - start )) s -> $sdl_prefix"
 fi
 
-# 4. Browser test deps (playwright-core only; it never downloads a browser).
-if [ -f "$root/tests/web/package.json" ]; then
-  if [ -f "$root/tests/web/package-lock.json" ]; then
-    (cd "$root/tests/web" && npm ci --no-audit --no-fund)
+# 4. Browser test deps (playwright-core only; it never downloads a browser). Skipped when the
+#    installed tree matches the lock file; WEECBS_SKIP_TEST_DEPS=1 skips it (scripts/web.sh).
+web_tests="$root/tests/web"
+if [ "${WEECBS_SKIP_TEST_DEPS:-0}" != 1 ] && [ -f "$web_tests/package.json" ]; then
+  stamp="$web_tests/node_modules/.weecbs-lock"
+  want="$(cat "$web_tests/package.json" "$web_tests/package-lock.json" 2>/dev/null | sha256sum | cut -d' ' -f1)"
+  if [ -d "$web_tests/node_modules/playwright-core" ] && [ "$(cat "$stamp" 2>/dev/null)" = "$want" ]; then
+    echo "setup-web: tests/web/node_modules up to date"
   else
-    (cd "$root/tests/web" && npm install --no-audit --no-fund)
+    if [ -f "$web_tests/package-lock.json" ]; then
+      (cd "$web_tests" && npm ci --no-audit --no-fund)
+    else
+      (cd "$web_tests" && npm install --no-audit --no-fund)
+    fi
+    want="$(cat "$web_tests/package.json" "$web_tests/package-lock.json" 2>/dev/null | sha256sum | cut -d' ' -f1)"
+    echo "$want" > "$stamp"
   fi
 fi
 echo "setup-web: done"

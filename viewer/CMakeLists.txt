@@ -22,13 +22,15 @@ file(GLOB _viewer_model CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/model/*.c
 file(GLOB _viewer_views CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/views/*.cpp")
 add_library(weecbs_viewer_app STATIC
   app.cpp
+  app_analysis.cpp
+  app_link.cpp
   app_state.cpp
   app_ui.cpp
   options.cpp
   ${_viewer_model}
   ${_viewer_views})
 target_include_directories(weecbs_viewer_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(weecbs_viewer_app PUBLIC weecbs_imgui weecbs_core weecbs_cli_lib weecbs_viewer_worker PRIVATE weecbs_flags)
+target_link_libraries(weecbs_viewer_app PUBLIC weecbs_imgui weecbs_core weecbs_cli_lib weecbs_viewer_worker PRIVATE weecbs_flags weecbs_stb)
 # Bundled instances: the repository's maps/ natively, the preloaded /maps on the web.
 if(EMSCRIPTEN)
   target_compile_definitions(weecbs_viewer_app PRIVATE WEECBS_MAPS_DIR="/maps")
@@ -42,8 +44,10 @@ add_library(weecbs_viewer_platform STATIC
   platform/clipboard.cpp
   platform/files.cpp
   platform/fonts.cpp
+  platform/frame_stats.cpp
   platform/headless.cpp
   platform/image.cpp
+  platform/layout.cpp
   platform/run.cpp
   platform/screenshot.cpp
   platform/settings.cpp
@@ -52,7 +56,7 @@ add_library(weecbs_viewer_platform STATIC
   platform/window.cpp)
 target_link_libraries(weecbs_viewer_platform
   PUBLIC weecbs_imgui
-  PRIVATE weecbs_stb weecbs_flags)
+  PRIVATE weecbs_stb weecbs_viewer_worker weecbs_flags)
 if(EMSCRIPTEN)
   target_compile_definitions(weecbs_viewer_platform PRIVATE WEECBS_FONT_PATH="/fonts/DejaVuSans.ttf")
 else()
@@ -73,6 +77,8 @@ if(EMSCRIPTEN)
   endif()
   # .js + .wasm + .data; the page is the hand-written web/index.html (scripts/build-web.sh).
   set_target_properties(weecbs-viewer PROPERTIES SUFFIX ".js")
+  # weecbs_bench_solve: the browser-vs-native solver benchmark (scripts/bench-web.sh)
+  target_sources(weecbs-viewer PRIVATE platform/web_bench.cpp)
   target_link_options(weecbs-viewer PRIVATE
     "SHELL:-s MIN_WEBGL_VERSION=2"
     "SHELL:-s MAX_WEBGL_VERSION=2"
@@ -82,8 +88,8 @@ if(EMSCRIPTEN)
     "SHELL:-s FORCE_FILESYSTEM=1"
     "SHELL:-s EXIT_RUNTIME=0"
     "SHELL:-s ENVIRONMENT=web"
-    "SHELL:-s EXPORTED_RUNTIME_METHODS=ccall,cwrap,FS,UTF8ToString"
-    "SHELL:-s EXPORTED_FUNCTIONS=_main,_weecbs_open_file,_weecbs_state_json,_weecbs_request_screenshot,_weecbs_exceptions_work"
+    "SHELL:-s EXPORTED_RUNTIME_METHODS=ccall,cwrap,FS,UTF8ToString,stringToUTF8,lengthBytesUTF8"
+    "SHELL:-s EXPORTED_FUNCTIONS=_main,_malloc,_free,_weecbs_open_file,_weecbs_state_json,_weecbs_request_screenshot,_weecbs_exceptions_work,_weecbs_command,_weecbs_open_link,_weecbs_frame_stats,_weecbs_layout,_weecbs_build_info,_weecbs_bench_solve"
     "SHELL:--preload-file ${WEECBS_FONT_FILE}@/fonts/DejaVuSans.ttf"
     "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/maps@/maps")
   file(GLOB _bundled_maps CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/maps/*")

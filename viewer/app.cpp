@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <utility>
 
 namespace weecbs::viewer {
 namespace {
@@ -67,6 +68,7 @@ App::App(const Options& options, platform::Host host) : host_(std::move(host)) {
   state_.scripted = options.frames.has_value();
   state_.pending_node = options.select_node;
   state_.pending_time = options.time;
+  apply_analysis_options(options);
   state_.bundled_dir = bundled_dir();
   state_.bundled = list_bundled(state_.bundled_dir);
   if (host_.load_setting) state_.recent.parse(host_.load_setting("recent"));
@@ -234,6 +236,7 @@ bool App::start_solve() {
     req.trace_pops = f.trace_pops;
     req.trace_max_events = f.trace_max_events;
     req.json_path = temp_trace_path();
+    req.breakpoints = std::exchange(state_.analysis.solve_breaks, {});  // run_until(): pause at these
     state_.error.clear();
     return start_job(std::make_unique<SolveJob>(std::move(req)));
   } catch (const std::exception& e) {
@@ -280,10 +283,16 @@ void App::cancel_job() {
   state_.job->cancel();
   state_.job_cancelled = true;
   state_.status = "cancelling...";
+  if (job_paused()) resume_job();  // it ends at its next step
 }
 
 void App::finish_job() {
   worker_.join();
+  if (job_paused()) {  // a breakpoint fired: the job waits for Continue or Cancel
+    on_job_paused();
+    return;
+  }
+  drop_snapshot();
   std::unique_ptr<Job> job = std::move(state_.job);
   if (auto* load = dynamic_cast<LoadJob*>(job.get())) state_.last_load_s = load->seconds();
   std::unique_ptr<Run> run = job->take_run();
@@ -312,6 +321,7 @@ void App::add_run(std::unique_ptr<Run> run) {
     r.cursor.t = std::clamp(*state_.pending_time, 0.0, static_cast<double>(r.node_detail().makespan));
     state_.pending_time.reset();
   }
+  apply_pending_analysis(r);
   if (r.node_detail().path_cells > 200000) lr.map.paths = PathsShown::Highlighted;
   const TraceData& d = *r.data;
   char buf[256];

@@ -3,6 +3,7 @@
 // platform only calls frame(), on_file_dropped() and state_json().
 #pragma once
 
+#include "analysis.hpp"
 #include "model/bundled.hpp"
 #include "model/job.hpp"
 #include "model/recent.hpp"
@@ -44,11 +45,13 @@ struct AppState {
   std::string error;   // last error (file:line:col ...), shown until dismissed
   bool show_open = false, show_inspector = true, show_stats = true, show_map = true, show_tree = true, show_help = false;
   bool relayout = true;
+  bool keep_layout = false;  // a saved layout was restored (web): no re-tiling until a resize or Reset layout
   ImVec2 last_display{0, 0};
   std::optional<long long> pending_node;  // --select-node, applied to the first run
   std::optional<double> pending_time;
   bool scripted = false;  // --frames: jobs run to the end before the first frame
   double last_load_s = 0;
+  AnalysisState analysis;  // replay, work balance, r sweep, compare, breakpoints (app_analysis.cpp)
 };
 
 class App {
@@ -70,6 +73,7 @@ class App {
   // Actions (the menus and panels call these; so do the tests).
   bool open(const std::string& path, int preset = -1);  // a trace, a scen (solves small ones) or a map
   bool open_bundled(int index, int preset);
+  bool prepare_scen(const std::string& scen_path);     // the form gets the scen, its map and presets; no solve
   bool start_solve();                                   // the form's instance and parameters
   void cancel_job();
   void wait_for_job();  // blocks until the job ends and its run is added
@@ -80,9 +84,17 @@ class App {
   bool export_stats();
   bool export_paths();
   void export_screenshot();
+  // Analysis panels (app_analysis.cpp)
+  void open_panel(Panel p);
+  bool start_sweep();  // r sweep of the active run's instance (the panel's lists)
+  void cancel_sweep();
+  bool export_sweep_csv();
+  bool export_sweep_png();
+  bool run_until();    // solve the form's instance until a breakpoint fires (the job pauses)
+  void resume_job();   // a paused solve goes on
+  bool job_paused() const;
 
  private:
-  bool prepare_scen(const std::string& scen_path);
   bool start_job(std::unique_ptr<Job> job);
   void poll_job();
   void finish_job();
@@ -95,6 +107,15 @@ class App {
   void draw_menu();
   void draw_windows();
   void place(int pane, ImVec2 display);
+  // analysis (app_analysis.cpp)
+  void apply_analysis_options(const Options& o);
+  void apply_pending_analysis(Run& r);  // --select-search / --pop on the first run
+  void poll_analysis();
+  void draw_analysis(ImVec2 display);
+  void handle_analysis_keys(Run& run);
+  void on_job_paused();   // a breakpoint fired: show the snapshot, keep the job
+  void drop_snapshot();   // the paused snapshot gives way to the finished run
+  void analysis_state_json(std::string& out) const;  // "analysis" for state_json()
 
   platform::Host host_;
   AppState state_;

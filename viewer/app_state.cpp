@@ -46,6 +46,8 @@ std::string App::state_json() const {
     r.num("selected_node", run->cursor.node);
     r.num("time", run->cursor.t);
     r.num("agent", run->cursor.agent);
+    r.num("search", run->cursor.search);
+    r.num("pop", static_cast<double>(run->cursor.pop));
     r.raw("playing", run->playback.playing ? "true" : "false");
     r.num("makespan", run->detail.makespan);
     r.num("conflicts", static_cast<double>(run->detail.conflicts.size()));
@@ -67,6 +69,9 @@ std::string App::state_json() const {
     recent += json_quote(state_.recent.items[i]);
   }
   o.raw("recent", recent + "]");
+  std::string analysis;
+  analysis_state_json(analysis);
+  o.raw("analysis", analysis);
   JsonObject ui;
   for (const auto& [name, rect] : probes()) {
     JsonObject b;

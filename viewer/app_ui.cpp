@@ -17,7 +17,7 @@
 namespace weecbs::viewer {
 namespace {
 
-enum Pane { kInspector, kStats, kMap, kTree, kOpen, kHelp };
+enum Pane { kInspector, kStats, kMap, kTree, kOpen, kHelp, kAnalysis };
 
 const char* const kKeys[][2] = {
     {"n / p", "next / previous node in the order the solver chose them"},
@@ -28,6 +28,9 @@ const char* const kKeys[][2] = {
     {"space", "play / pause the plan"},
     {", / .", "step the time back / forward"},
     {"[ / ]", "time to 0 / to the end"},
+    {"s / S", "next / previous low-level search (in the order they ran; moves the CT node)"},
+    {"j / k", "next / previous pop of the search (J / K: 100 pops)"},
+    {"b / B", "next / previous breakpoint hit (Breakpoints panel)"},
     {"mouse", "drag pans, wheel zooms (ctrl: x only, shift: y only), click selects"},
 };
 
@@ -38,12 +41,14 @@ void App::place(int pane, ImVec2 ds) {
   const float h = ds.y - top;
   const float left = std::clamp(ds.x * 0.27f, 260.0f, 430.0f);
   const float mid = std::max(200.0f, (ds.x - left) * 0.5f);
+  const float hm = state_.analysis.show ? h * 0.52f : h;  // the analysis panel docks under the map and the tree
   ImVec2 pos, size;
   switch (pane) {
     case kInspector: pos = ImVec2(0, top), size = ImVec2(left, h * 0.6f); break;
     case kStats: pos = ImVec2(0, top + h * 0.6f), size = ImVec2(left, h * 0.4f); break;
-    case kMap: pos = ImVec2(left, top), size = ImVec2(mid, h); break;
-    case kTree: pos = ImVec2(left + mid, top), size = ImVec2(ds.x - left - mid, h); break;
+    case kMap: pos = ImVec2(left, top), size = ImVec2(mid, hm); break;
+    case kTree: pos = ImVec2(left + mid, top), size = ImVec2(ds.x - left - mid, hm); break;
+    case kAnalysis: pos = ImVec2(left, top + hm), size = ImVec2(ds.x - left, h - hm); break;
     case kOpen:
       if (state_.runs.empty()) pos = ImVec2(0, top), size = ImVec2(left, h);
       else pos = ImVec2(left + 20, top + 20), size = ImVec2(std::min(480.0f, mid * 1.5f), h * 0.85f);
@@ -60,11 +65,16 @@ void App::frame() {
   clear_probes();
   ImGuiIO& io = ImGui::GetIO();
   if (state_.frame == 1) io.ConfigFlags &= ~ImGuiConfigFlags_NavEnableKeyboard;  // arrows belong to the tree
+  if (state_.frame == 1 && host_.layout_restored && host_.layout_restored()) state_.keep_layout = true;
   if (io.DisplaySize.x != state_.last_display.x || io.DisplaySize.y != state_.last_display.y) {
+    const bool start = state_.last_display.x == 0 && state_.last_display.y == 0;
     state_.last_display = io.DisplaySize;
     state_.relayout = true;
+    if (!start) state_.keep_layout = false;  // a real resize re-tiles
   }
   poll_job();
+  poll_analysis();
+  if (state_.keep_layout) state_.relayout = false;  // a restored layout stays for the start and new runs
   if (Run* r = active_run()) advance_playback(*r, io.DeltaTime);
   draw_menu();
   draw_windows();
@@ -120,7 +130,13 @@ void App::draw_menu() {
     ImGui::MenuItem("Map", nullptr, &state_.show_map);
     ImGui::MenuItem("Constraint tree", nullptr, &state_.show_tree);
     ImGui::Separator();
-    if (ImGui::MenuItem("Reset layout")) state_.relayout = true;
+    for (int i = 0; i < kPanels; ++i) {
+      static const char* const titles[kPanels] = {"Low-level replay", "Work balance", "r sweep", "Compare runs", "Breakpoints"};
+      const Panel p = static_cast<Panel>(i);
+      if (ImGui::MenuItem(titles[i], nullptr, state_.analysis.show && state_.analysis.tab == p)) open_panel(p);
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Reset layout")) state_.relayout = true, state_.keep_layout = false;
     ImGui::EndMenu();
   }
   if (ImGui::MenuItem("Keys")) state_.show_help = !state_.show_help;
@@ -177,6 +193,7 @@ void App::draw_windows() {
       OpenActions a = draw_open_view(state_.form, state_.bundled, state_.recent, state_.job.get(), run, native_files);
       ImGui::End();
       if (a.cancel) cancel_job();
+      if (a.resume) resume_job();
       if (a.form_preset >= 0) apply_preset(state_.form.presets[a.form_preset]);
       if (a.bundled >= 0) open_bundled(a.bundled, a.preset);
       if (!a.open_path.empty()) open(a.open_path);
@@ -202,6 +219,13 @@ void App::draw_windows() {
       ImGui::EndTable();
     }
     ImGui::End();
+  }
+
+  if (state_.analysis.show) {
+    place(kAnalysis, ds);
+    draw_analysis(ds);
+    run = active_run();  // a panel may have added or closed a run
+    lr = run ? &state_.runs[state_.active] : nullptr;
   }
 
   if (!run) {
@@ -275,6 +299,7 @@ void App::handle_keys() {
     }
   }
   if (go >= 0) select_node(*run, go);
+  handle_analysis_keys(*run);
 }
 
 }  // namespace weecbs::viewer

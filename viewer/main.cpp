@@ -1,5 +1,6 @@
 // weecbs-viewer: parse options, build the app, hand it to the platform loop.
 #include "app.hpp"
+#include "app_link.hpp"
 #include "options.hpp"
 #include "platform/run.hpp"
 
@@ -30,6 +31,9 @@ int main(int argc, char** argv) {
   hooks.frame = [app] { app->frame(); };
   hooks.on_file_dropped = [app](const std::string& path) { return app->on_file_dropped(path); };
   hooks.state_json = [app] { return app->state_json(); };
+  hooks.command = [app](const std::string& c) { return viewer::app_command(*app, c); };
+  hooks.open_link = [app](const std::string& link) { return viewer::open_share_link(*app, link); };
+  hooks.share_link = [app] { return viewer::share_link_of(*app); };
   int code = platform::run(config, std::move(hooks));
   // scripted runs (--frames) fail on a file that could not be opened or solved: exit 2 as weecbs does
   if (code == 0 && parsed.options.frames && !app->state().error.empty()) code = 2;

@@ -1,6 +1,7 @@
 #include "options.hpp"
 
 #include "model/solver_flags.hpp"
+#include "model/sweep.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -54,6 +55,10 @@ std::string usage() {
          "  --select-node N   select CT node N at start\n"
          "  --time T          show timestep T at start\n"
          "  --print-state     print the app state (JSON) to stdout at exit\n"
+         "  --panel P         open an analysis panel: replay, work, sweep, compare, breakpoints\n"
+         "  --select-search N select low-level search N (and its CT node); --pop P its pop P (default: the last)\n"
+         "  --sweep-r LIST    r sweep of the first run, e.g. inf,16,8,4,2 (--sweep-wh LIST: w_h values, default 4;\n"
+         "                    --sweep-no-baseline: no EECBS row; --sweep-csv OUT.csv: write the table at the end)\n"
          "  -h, --help        show this help\n";
 }
 
@@ -103,6 +108,37 @@ ParseResult parse_options(const std::vector<std::string>& args) {
       double t = 0;
       if (!v || !parse_double(*v, t) || t < 0) return fail("--time needs a number >= 0");
       r.options.time = t;
+    } else if (flag == "--panel") {
+      auto v = value();
+      static const char* const names[] = {"replay", "work", "sweep", "compare", "breakpoints"};
+      bool known = false;
+      for (const char* n : names) known = known || (v && *v == n);
+      if (!known) return fail("--panel needs one of replay, work, sweep, compare, breakpoints");
+      r.options.panel = *v;
+    } else if (flag == "--sweep-r" || flag == "--sweep-wh") {
+      auto v = value();
+      std::vector<double> xs;
+      std::string err;
+      if (!v || !parse_number_list(*v, flag == "--sweep-r", xs, err)) return fail(flag + ": " + (v ? err : std::string("needs a list")));
+      for (double x : xs)
+        if (flag == "--sweep-r" ? x < 0 : x < 1) return fail(flag + ": values must be " + (flag == "--sweep-r" ? ">= 0" : ">= 1"));
+      (flag == "--sweep-r" ? r.options.sweep_r : r.options.sweep_wh) = *v;
+    } else if (flag == "--sweep-csv") {
+      auto v = value();
+      if (!v || v->empty()) return fail("--sweep-csv needs a file name");
+      r.options.sweep_csv = *v;
+    } else if (flag == "--sweep-no-baseline") {
+      r.options.sweep_no_baseline = true;
+    } else if (flag == "--select-search") {
+      auto v = value();
+      int n = 0;
+      if (!v || !parse_int(*v, n) || n < 0) return fail("--select-search needs a search id >= 0");
+      r.options.select_search = n;
+    } else if (flag == "--pop") {
+      auto v = value();
+      long long n = 0;
+      if (!v || !parse_int(*v, n) || n < 0) return fail("--pop needs a pop index >= 0");
+      r.options.pop = n;
     } else if (solver_flag_takes_value(flag) || solver_flag_is_switch(flag)) {
       r.options.solver_flags.push_back(flag);
       if (solver_flag_takes_value(flag)) {

@@ -17,6 +17,14 @@ struct Options {
   // given, the viewer solves at start (with FILE as the scen when --scen is missing).
   std::vector<std::string> solver_flags;
   bool print_state = false;  // print state_json() to stdout at exit (scripted checks)
+  // analysis panels (docs/viewer.md)
+  std::optional<std::string> panel;         // --panel replay|work|sweep|compare|breakpoints: open it
+  std::optional<std::string> sweep_r;       // --sweep-r LIST: r sweep of the first run (e.g. inf,16,8,4,2)
+  std::optional<std::string> sweep_wh;      // --sweep-wh LIST: its w_h values (default 4)
+  std::optional<std::string> sweep_csv;     // --sweep-csv OUT.csv: write the sweep's table when it ends
+  bool sweep_no_baseline = false;           // --sweep-no-baseline: no EECBS (focal) first row
+  std::optional<int> select_search;         // --select-search N: low-level search N (selects its CT node)
+  std::optional<long long> pop;             // --pop P: pop P of that search (default: its last)
   bool help = false;
 };
 

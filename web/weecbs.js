@@ -1,6 +1,7 @@
 // Page glue for weecbs-viewer.js (Emscripten, non-modularized): the Module config, file
-// open (picker and drag-and-drop -> FS.writeFile -> ccall), downloads (Blob over HEAPU8), and
-// test hooks (window.weecbsState()). The C++ side is viewer/platform/web_api.cpp.
+// open (picker and drag-and-drop -> FS.writeFile -> ccall), downloads (Blob over HEAPU8), the
+// shareable URL hash (#instance=...&node=..., docs/platform.md), and test hooks
+// (window.weecbsState() and friends). The C++ side is viewer/platform/web_api.cpp.
 'use strict';
 (function () {
   const canvas = document.getElementById('canvas');
@@ -36,7 +37,24 @@
   function mimeFor(name) {
     if (name.endsWith('.png')) return 'image/png';
     if (name.endsWith('.json')) return 'application/json';
+    if (name.endsWith('.csv')) return 'text/csv';
+    if (name.endsWith('.txt')) return 'text/plain';
     return 'application/octet-stream';
+  }
+
+  // The app's shareable link -> the URL hash. replaceState: no history entry per click and no
+  // hashchange event; debounced, since browsers throttle frequent history updates.
+  let hashTimer = null;
+  let pendingHash = '';
+  function setHash(link) {
+    pendingHash = link;
+    if (hashTimer !== null) return;
+    hashTimer = setTimeout(function () {
+      hashTimer = null;
+      const url = window.location.pathname + window.location.search + (pendingHash ? '#' + pendingHash : '');
+      if (url !== window.location.pathname + window.location.search + window.location.hash)
+        history.replaceState(history.state, '', url);
+    }, 150);
   }
 
   // Called from C++ (platform/files.cpp) with a view into HEAPU8; Blob copies it at once.
@@ -62,17 +80,62 @@
     onRuntimeInitialized: function () { ready = true; statusEl.textContent = ''; },
     onAbort: function (what) { showError('The viewer stopped: ' + what); },
     weecbsDownload: download,
+    weecbsSetHash: setHash,
   };
+
+  // Maps before scens (a scen looks for its map), traces and the rest after.
+  function openOrder(files) {
+    const rank = function (f) { return /\.map$/i.test(f.name) ? 0 : /\.scen$/i.test(f.name) ? 1 : 2; };
+    return Array.from(files).sort(function (a, b) { return rank(a) - rank(b); });
+  }
+
+  async function openFiles(files) {
+    for (const file of openOrder(files)) {
+      try {
+        await openFile(file);
+      } catch (e) {
+        notice('Could not open ' + file.name + ': ' + (e && e.message ? e.message : e));
+      }
+    }
+    canvas.focus();
+  }
+
+  // A short message over the canvas (page-side problems; the app shows its own errors).
+  let noticeTimer = null;
+  function notice(text, ms) {
+    statusEl.textContent = text;
+    window.weecbsNotice = text;
+    if (noticeTimer) clearTimeout(noticeTimer);
+    noticeTimer = ms === 0 ? null : setTimeout(function () { statusEl.textContent = ''; }, ms || 6000);
+  }
 
   // Writes a File into the wasm FS and hands its path to the app. Resolves to true if taken.
   async function openFile(file) {
     if (!ready) throw new Error('viewer not ready yet');
+    const big = file.size > 8 * 1024 * 1024;
+    if (big) notice('Reading ' + file.name + ' (' + (file.size / 1048576).toFixed(0) + ' MB)…', 0);
     const bytes = new Uint8Array(await file.arrayBuffer());
     const dir = '/uploads';
     Module.FS.mkdirTree(dir);
     const path = dir + '/' + file.name.replace(/[\/\\]/g, '_');
+    try { Module.FS.unlink(path); } catch (e) { /* not there yet */ }
     Module.FS.writeFile(path, bytes);
-    return Module.ccall('weecbs_open_file', 'number', ['string'], [path]) === 1;
+    if (big) {
+      notice('Loading ' + file.name + '… (the page is busy while the trace is parsed)', 0);
+      // let the note paint first: the parse blocks the page's only thread
+      await new Promise(function (resolve) { requestAnimationFrame(function () { setTimeout(resolve, 0); }); });
+    }
+    const taken = Module.ccall('weecbs_open_file', 'number', ['string'], [path]) === 1;
+    if (big) {
+      // the load runs in the next frames; clear the note once the app has the run (or an error)
+      const clear = function () {
+        const s = window.weecbsState();
+        if (!s || s.solving) { requestAnimationFrame(clear); return; }
+        statusEl.textContent = '';
+      };
+      requestAnimationFrame(clear);
+    }
+    return taken;
   }
 
   // Test and debugging hooks.
@@ -85,13 +148,41 @@
   window.weecbsScreenshot = function (name) {
     Module.ccall('weecbs_request_screenshot', null, ['string'], [name || '']);
   };
+  // "export trace" | "export stats" | "export paths" | "export png" | "cancel" | "select N" | ...
+  window.weecbsCommand = function (command) {
+    return ready && Module.ccall('weecbs_command', 'number', ['string'], [command]) === 1;
+  };
+  // Frame and solver-slice timings since the last reset ({frames, max_ms, p95_ms, max_step_ms, ...}).
+  window.weecbsFrameStats = function (reset) {
+    return ready ? JSON.parse(Module.ccall('weecbs_frame_stats', 'string', ['number'], [reset ? 1 : 0])) : null;
+  };
+  // {imdrawidx_bytes, gl_version, glsl_version, heap_mb, heap_max_mb}
+  window.weecbsBuildInfo = function () {
+    return ready ? JSON.parse(Module.ccall('weecbs_build_info', 'string', [], [])) : null;
+  };
+  window.weecbsLayout = function () {
+    return ready ? Module.ccall('weecbs_layout', 'string', [], []) : null;
+  };
+  // Benchmark: a solve without UI or trace, timed in the page (scripts/bench-web.sh).
+  window.weecbsBenchSolve = function (map, scen, k, flags) {
+    return JSON.parse(Module.ccall('weecbs_bench_solve', 'string', ['string', 'string', 'number', 'string'],
+                                   [map, scen, k, flags || '']));
+  };
+
+  // A link edited or pasted into the address bar while the page is open (the hash at load
+  // is read by the app itself before its first frame).
+  window.addEventListener('hashchange', function () {
+    if (!ready) return;
+    const link = window.location.hash.replace(/^#/, '');
+    if (link) Module.ccall('weecbs_open_link', 'number', ['string'], [link]);
+  });
 
   const input = document.getElementById('file-input');
   document.getElementById('open-button').addEventListener('click', function () { input.click(); });
   input.addEventListener('change', async function () {
-    for (const file of input.files) await openFile(file);
+    const files = Array.from(input.files);
     input.value = '';  // choosing the same file again fires change again
-    canvas.focus();
+    await openFiles(files);
   });
 
   // SDL2 2.26 has no file drop on emscripten: the page does it.
@@ -103,7 +194,7 @@
   document.addEventListener('drop', async function (e) {
     e.preventDefault();
     document.body.classList.remove('dragging');
-    for (const file of e.dataTransfer.files) await openFile(file);
+    if (e.dataTransfer && e.dataTransfer.files.length) await openFiles(e.dataTransfer.files);
   });
   canvas.addEventListener('contextmenu', function (e) { e.preventDefault(); });
 

@@ -5,12 +5,15 @@ weecbs_debian_headers(weecbs_stb stb)
 
 add_executable(weecbs-viewer-tests
   test_main.cpp
+  test_analysis.cpp
   test_app.cpp
+  test_breakpoints.cpp
   test_files.cpp
   test_headless.cpp
   test_model.cpp
   test_open.cpp
   test_options.cpp
+  test_replay.cpp
   test_teaching_cases.cpp
   test_tree_layout.cpp)
 target_link_libraries(weecbs-viewer-tests PRIVATE

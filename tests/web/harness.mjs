@@ -74,3 +74,11 @@ export async function waitForState(page, predicateSource, timeout = 10000) {
     null, { timeout, polling: 50 });
   return page.evaluate(() => window.weecbsState());
 }
+
+// The MovingAI benchmark folder (maps/, scen-random/): $WEECBS_BENCH_DIR, else the shared
+// copy next to the checkout (as the CMake build looks for it); null if absent.
+export function benchDir() {
+  for (const d of [process.env.WEECBS_BENCH_DIR, path.join(here, '../../../shared/mapf-bench'), '/work/shared/mapf-bench'])
+    if (d && existsSync(path.join(d, 'maps'))) return d;
+  return null;
+}

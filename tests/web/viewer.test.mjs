@@ -125,6 +125,15 @@ test('C++ exceptions can be caught in the page (-fwasm-exceptions)', async () =>
   assert.equal(works, 1);
 });
 
+test('WebGL2, 32-bit draw indices, a heap that can grow', async () => {
+  const info = await page.evaluate(() => window.weecbsBuildInfo());
+  console.log(`build: ${JSON.stringify(info)}`);
+  assert.equal(info.imdrawidx_bytes, 4);  // a draw list over 65,535 vertices must not abort
+  assert.match(info.gl_version, /WebGL 2\.0/);
+  assert.match(info.glsl_version, /GLSL ES 3\.00/);
+  assert.ok(info.heap_max_mb >= 2000 && info.heap_mb < info.heap_max_mb, 'ALLOW_MEMORY_GROWTH up to 2 GB');
+});
+
 test('no page errors', () => {
   assert.deepEqual(errors, []);
 });

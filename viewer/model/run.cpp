@@ -1,9 +1,15 @@
 #include "model/run.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 
 namespace weecbs::viewer {
+
+Run::Run() {
+  static std::atomic<uint64_t> next{1};
+  serial = next++;
+}
 
 Run::~Run() {
   if (trace_json_is_temp && !trace_json.empty()) std::remove(trace_json.c_str());
@@ -20,6 +26,11 @@ const TreeLayout& Run::tree() {
 const NodeDetail& Run::node_detail() {
   if (data && detail.node != cursor.node) build_node_detail(*data, cursor.node, detail);
   return detail;
+}
+
+const WorkSeries& Run::work_series() const {
+  if (!work.built) build_work(*this, work);
+  return work;
 }
 
 void Run::toggle_fold(int id) {

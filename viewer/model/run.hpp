@@ -5,7 +5,9 @@
 
 #include "model/cursor.hpp"
 #include "model/node_detail.hpp"
+#include "model/replay.hpp"
 #include "model/tree_layout.hpp"
+#include "model/work.hpp"
 
 #include "weecbs/instance.hpp"
 #include "weecbs/trace_data.hpp"
@@ -45,13 +47,18 @@ struct Run {
   TreeLayout layout;
   uint64_t layout_version = ~0ull;  // folds_version the layout was built for
   NodeDetail detail;                // of cursor.node
+  ReplayCache replay;               // of cursor.search / cursor.pop
+  mutable WorkSeries work;          // built on first use
 
   Cursor cursor;
   Playback playback;
+  ReplayPlayback replay_play;  // the low-level replay's own play / speed (pops per second)
   std::shared_ptr<void> map_texture;  // GL texture of the grid (opaque; freed by its deleter)
   bool map_texture_tried = false;     // creation failed or no GPU (headless): draw cells instead
 
-  Run() = default;
+  uint64_t serial;  // unique per Run object: caches keyed by a run survive address reuse
+
+  Run();
   Run(const Run&) = delete;
   Run& operator=(const Run&) = delete;
   ~Run();
@@ -60,6 +67,7 @@ struct Run {
   bool valid_node(int id) const { return id >= 0 && id < nodes(); }
   const TreeLayout& tree();                 // rebuilds the layout if folds changed
   const NodeDetail& node_detail();          // rebuilds if the selection changed
+  const WorkSeries& work_series() const;    // timeline and work-balance series
   void toggle_fold(int id);
   void unfold_to(int id);                   // unfold every ancestor so `id` is visible
   Instance instance() const;                // the run's instance, to solve it again
@@ -69,7 +77,7 @@ struct Run {
 // any, else the root).
 std::unique_ptr<Run> make_run(std::unique_ptr<TraceData> data, RunOrigin origin, std::string source_path, std::string label);
 
-// Selects a CT node: moves the cursor (search and pop reset), keeps t within the new
+// Selects a CT node: moves the cursor (search and pop reset; select_search picks one), keeps t within the new
 // node's plan, unfolds ancestors so the node is visible in the tree.
 void select_node(Run& run, int id);
 

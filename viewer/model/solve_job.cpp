@@ -22,13 +22,20 @@ SolveJob::SolveJob(SolveRequest req) : req_(std::move(req)) {
   // The solver keeps a reference to the instance: req_ owns it for the job's lifetime.
   solver_ = std::make_unique<Solver>(req_.instance, req_.options, rec_.get());
   solver_->set_cancel_flag(&cancel_);
+  scanner_.reset(req_.breakpoints);
   snap_.phase = "starting";
 }
 
 SolveJob::~SolveJob() = default;
 
 bool SolveJob::step() {
-  if (ended_) return false;
+  if (ended_ || paused_) return false;
+  if (next_hit_ < hits_.size()) {  // a later hit of the last step: pause again before stepping on
+    hit_ = hits_[next_hit_++];
+    paused_ = true;
+    snapshot(true);
+    return false;
+  }
   bool more = false;
   try {
     if (!begun_) {
@@ -45,8 +52,23 @@ bool SolveJob::step() {
   }
   if (!error_.empty()) more = false;
   ended_ = !more;
-  snapshot(ended_);
-  return more;
+  if (more && scanner_.any_enabled()) {
+    scanner_.scan(*data_, false, hits_);
+    if (next_hit_ < hits_.size()) {
+      hit_ = hits_[next_hit_++];
+      paused_ = true;
+    }
+  }
+  snapshot(ended_ || paused_);
+  return more && !paused_;
+}
+
+std::unique_ptr<Run> SolveJob::snapshot_run() const {
+  if (!data_) return nullptr;
+  auto copy = std::make_unique<TraceData>(*data_);
+  auto run = make_run(std::move(copy), RunOrigin::Solve, req_.source_path, req_.label + "-paused");
+  run->map_path = req_.instance.map_path;
+  return run;
 }
 
 void SolveJob::snapshot(bool force) {
@@ -58,7 +80,7 @@ void SolveJob::snapshot(bool force) {
   snap_.stats = solver_->stats();
   snap_.nodes = static_cast<int64_t>(data_->nodes.size());
   snap_.pops = data_->total_pops_recorded();
-  snap_.phase = ended_ ? "done" : (snap_.stats.hl_generated > 0 ? "searching the CT" : "preprocessing and root");
+  snap_.phase = ended_ ? "done" : paused_ ? "paused: " + hit_.why : (snap_.stats.hl_generated > 0 ? "searching the CT" : "preprocessing and root");
 }
 
 JobProgress SolveJob::progress() const {

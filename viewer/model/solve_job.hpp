@@ -3,6 +3,7 @@
 // solve runs; it is handed over whole when the job ends.
 #pragma once
 
+#include "model/breakpoints.hpp"
 #include "model/job.hpp"
 
 #include "weecbs/instance.hpp"
@@ -26,6 +27,7 @@ struct SolveRequest {
   std::string label;                // run label
   std::string source_path;          // the scen (for the run's origin)
   std::string json_path;            // tee the JSON trace here ("" = no JSON)
+  std::vector<Breakpoint> breakpoints;  // run until one fires: the job pauses (see paused())
 };
 
 class SolveJob : public Job {
@@ -41,6 +43,15 @@ class SolveJob : public Job {
   std::unique_ptr<Run> take_run() override;
   std::string error() const override { return error_; }
 
+  // Run until a breakpoint: step() returns false at the end of the solver step where one
+  // fired, with the job paused (not finished); a step with several hits pauses once per hit. While paused (no step() running) the UI may
+  // copy the model; resume() lets the next step() go on.
+  bool paused() const { return paused_; }
+  const BreakHit& hit() const { return hit_; }
+  void resume() { paused_ = false; }
+  std::unique_ptr<Run> snapshot_run() const;  // a copy of the model so far, as a run
+  const std::string& label() const { return req_.label; }
+
  private:
   void snapshot(bool force);
 
@@ -50,6 +61,11 @@ class SolveJob : public Job {
   std::unique_ptr<Solver> solver_;
   std::atomic<bool> cancel_{false};
   bool begun_ = false, ended_ = false;
+  BreakScanner scanner_;
+  std::vector<BreakHit> hits_;
+  size_t next_hit_ = 0;  // hits_[next_hit_] is the next place to pause
+  bool paused_ = false;
+  BreakHit hit_;
   std::string error_;
   mutable std::mutex mu_;
   JobProgress snap_;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -25,6 +26,9 @@ struct Host {
   // Small persistent settings (recent files).
   std::function<std::string(const std::string& key)> load_setting;
   std::function<void(const std::string& key, const std::string& value)> store_setting;
+  // True when the platform restored a saved window layout (the web page's localStorage) for
+  // this display size: the app should not re-tile its panels over it.
+  std::function<bool()> layout_restored;
 };
 
 // Callbacks the platform drives; the app fills them in main.
@@ -32,6 +36,13 @@ struct Hooks {
   std::function<void()> frame;                                 // draw ImGui (between NewFrame/Render)
   std::function<bool(const std::string& path)> on_file_dropped;  // drop, picker or CLI
   std::function<std::string()> state_json;                     // test hook / debugging dump
+  // The page's commands (buttons, tests): "export trace", "cancel", ... (viewer/app_link.hpp).
+  std::function<bool(const std::string& command)> command;
+  // Shareable links (the web page's URL hash, docs/platform.md): open one (at start and on
+  // hashchange), and the link of what is shown now (polled after each frame; nullopt: leave
+  // the URL as it is, "": nothing shareable is shown).
+  std::function<bool(const std::string& link)> open_link;
+  std::function<std::optional<std::string>()> share_link;
 };
 
 }  // namespace weecbs::platform

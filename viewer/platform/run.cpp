@@ -1,8 +1,10 @@
 #include "run.hpp"
 
 #include "files.hpp"
+#include "frame_stats.hpp"
 #include "frame_time.hpp"
 #include "gl.hpp"
+#include "layout.hpp"
 #include "screenshot.hpp"
 #include "settings.hpp"
 #include "texture.hpp"
@@ -15,10 +17,25 @@
 #include <imgui_impl_sdl.h>
 
 #include <cfloat>
+#include <cstdlib>
+#include <chrono>
 #include <cstdio>
 
 #ifdef __EMSCRIPTEN__
 #include <emscripten.h>
+
+// The URL hash (without '#') at start, and the page's hash setter (web/weecbs.js debounces it
+// and uses history.replaceState: no history entry, no hashchange event).
+EM_JS(char*, weecbs_js_initial_hash, (), {
+  const raw = (window.location.hash || "").replace(/^#/, "");
+  const n = lengthBytesUTF8(raw) + 1;
+  const p = _malloc(n);
+  stringToUTF8(raw, p, n);
+  return p;
+});
+EM_JS(void, weecbs_js_set_hash, (const char* link), {
+  if (Module.weecbsSetHash) Module.weecbsSetHash(UTF8ToString(link));
+});
 #endif
 
 namespace weecbs::platform {
@@ -32,6 +49,7 @@ struct Loop {
   bool running = true;
   int exit_code = 0;
   std::optional<std::string> screenshot_request;  // from Host::request_screenshot
+  std::optional<std::string> pushed_link;         // the URL hash last handed to the page
 };
 
 // Static: on the web main() unwinds while the loop keeps running.
@@ -73,8 +91,19 @@ bool take_screenshot(const std::string& name) {
   return save_file(name, png);
 }
 
+#ifdef __EMSCRIPTEN__
+void push_share_link(Loop& l) {
+  if (!l.hooks.share_link) return;
+  std::optional<std::string> link = l.hooks.share_link();
+  if (!link || link == l.pushed_link) return;
+  l.pushed_link = link;
+  weecbs_js_set_hash(link->c_str());
+}
+#endif
+
 void step() {
   Loop& l = loop();
+  const auto start = std::chrono::steady_clock::now();
   SDL_Event e;
   while (SDL_PollEvent(&e)) handle_event(l, e);
 #ifndef __EMSCRIPTEN__
@@ -90,6 +119,10 @@ void step() {
   ImGui_ImplSDL2_NewFrame();
   ImGuiIO& io = ImGui::GetIO();
   io.DeltaTime = clamp_delta_time(io.DeltaTime);
+#ifdef __EMSCRIPTEN__
+  // The page keeps the layout in localStorage; scripted runs keep the code's layout.
+  if (l.frames == 0 && !l.config.frames) restore_layout(io.DisplaySize);
+#endif
   // Scripted runs (--frames) have no user: ignore wherever Xvfb left the pointer, so
   // screenshots show no stray hover tooltips and are reproducible.
   if (l.config.frames) io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
@@ -114,6 +147,11 @@ void step() {
   if (last && l.config.screenshot && !take_screenshot(*l.config.screenshot)) l.exit_code = 1;
   SDL_GL_SwapWindow(l.window.sdl);
   if (last) l.running = false;
+#ifdef __EMSCRIPTEN__
+  if (!l.config.frames) save_layout_if_changed();
+  push_share_link(l);
+#endif
+  record_frame(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
 
 #ifdef __EMSCRIPTEN__
   if (!l.running) emscripten_cancel_main_loop();
@@ -135,6 +173,7 @@ Host host() {
   h.destroy_texture = [](ImTextureID id) { destroy_texture(id); };
   h.load_setting = [](const std::string& key) { return load_setting(key); };
   h.store_setting = [](const std::string& key, const std::string& value) { store_setting(key, value); };
+  h.layout_restored = [] { return layout_restored(); };
   return h;
 }
 
@@ -145,6 +184,12 @@ int run(const RunConfig& config, Hooks hooks) {
   if (!open_window(l.window, config.title, config.width, config.height)) return 1;
   install_web_api(l.hooks);
 #ifdef __EMSCRIPTEN__
+  // A shared link in the URL (#instance=...&node=...) opens before the first frame.
+  if (char* hash = weecbs_js_initial_hash()) {
+    const std::string link(hash);
+    std::free(hash);
+    if (!link.empty() && l.hooks.open_link) l.hooks.open_link(link);
+  }
   // fps 0 = requestAnimationFrame; simulate_infinite_loop=1 = main() does not return here.
   emscripten_set_main_loop(step, 0, 1);
   return 0;

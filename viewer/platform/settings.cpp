@@ -9,20 +9,58 @@
 
 #include <sys/stat.h>
 
+#ifdef __EMSCRIPTEN__
+#include <emscripten.h>
+#endif
+
 namespace weecbs::platform {
 
 #ifdef __EMSCRIPTEN__
+// The page's localStorage, keys prefixed "weecbs:". localStorage can throw (storage off,
+// sandboxed frames, quota): then the value lives in memory for this session only.
+EM_JS(char*, weecbs_js_load_setting, (const char* key), {
+  try {
+    const v = window.localStorage.getItem("weecbs:" + UTF8ToString(key));
+    if (v === null) return 0;
+    const n = lengthBytesUTF8(v) + 1;
+    const p = _malloc(n);
+    stringToUTF8(v, p, n);
+    return p;
+  } catch (e) {
+    return 0;
+  }
+});
+EM_JS(int, weecbs_js_store_setting, (const char* key, const char* value), {
+  try {
+    window.localStorage.setItem("weecbs:" + UTF8ToString(key), UTF8ToString(value));
+    return 1;
+  } catch (e) {
+    return 0;
+  }
+});
+
 namespace {
-std::map<std::string, std::string>& store() {
+std::map<std::string, std::string>& fallback() {
   static std::map<std::string, std::string> s;
   return s;
 }
 }  // namespace
 
 std::string settings_dir() { return {}; }
-std::string load_setting(const std::string& key) { return store()[key]; }
+std::string load_setting(const std::string& key) {
+  if (auto it = fallback().find(key); it != fallback().end()) return it->second;
+  char* v = weecbs_js_load_setting(key.c_str());
+  if (!v) return {};
+  std::string s(v);
+  std::free(v);
+  return s;
+}
 bool store_setting(const std::string& key, const std::string& value) {
-  store()[key] = value;
+  if (weecbs_js_store_setting(key.c_str(), value.c_str())) {
+    fallback().erase(key);
+    return true;
+  }
+  fallback()[key] = value;
   return true;
 }
 #else

@@ -1,12 +1,20 @@
 #include "web_api.hpp"
 
+#include "frame_stats.hpp"
+#include "layout.hpp"
 #include "run.hpp"
 
 #include <stdexcept>
 #include <string>
 
 #ifdef __EMSCRIPTEN__
+#include "gl.hpp"
+
 #include <emscripten.h>
+#include <emscripten/heap.h>
+#include <imgui.h>
+
+#include <cstdio>
 #endif
 
 namespace weecbs::platform {
@@ -35,6 +43,48 @@ EMSCRIPTEN_KEEPALIVE int weecbs_open_file(const char* path) {
 EMSCRIPTEN_KEEPALIVE const char* weecbs_state_json() {
   static std::string json;
   json = (g_hooks && g_hooks->state_json) ? g_hooks->state_json() : std::string("{}");
+  return json.c_str();
+}
+
+// The page's commands ("export trace", "cancel", "select 7": viewer/app_link.hpp). 1 if done.
+EMSCRIPTEN_KEEPALIVE int weecbs_command(const char* command) {
+  if (!g_hooks || !g_hooks->command || !command) return 0;
+  return g_hooks->command(command) ? 1 : 0;
+}
+
+// A shared link (the URL hash without '#'), from the page's hashchange. 1 if it was taken.
+EMSCRIPTEN_KEEPALIVE int weecbs_open_link(const char* link) {
+  if (!g_hooks || !g_hooks->open_link || !link) return 0;
+  return g_hooks->open_link(link) ? 1 : 0;
+}
+
+// Frame and solver-slice timings since the last reset (platform/frame_stats.hpp), as JSON.
+EMSCRIPTEN_KEEPALIVE const char* weecbs_frame_stats(int reset) {
+  static std::string json;
+  json = weecbs::platform::frame_stats_json(reset != 0);
+  return json.c_str();
+}
+
+// The window layout as it would be saved to localStorage (imgui.ini text).
+EMSCRIPTEN_KEEPALIVE const char* weecbs_layout() {
+  static std::string text;
+  text = weecbs::platform::layout_text();
+  return text.c_str();
+}
+
+// What the build and the context are: {"imdrawidx_bytes", "gl_version", "glsl_version",
+// "heap_mb", "heap_max_mb"} (the tests check 32-bit indices, WebGL2 and memory growth).
+EMSCRIPTEN_KEEPALIVE const char* weecbs_build_info() {
+  static std::string json;
+  auto str = [](unsigned e) {
+    const auto* s = reinterpret_cast<const char*>(glGetString(e));
+    return std::string(s ? s : "");
+  };
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "{\"imdrawidx_bytes\":%d,\"gl_version\":\"%s\",\"glsl_version\":\"%s\",\"heap_mb\":%.1f,\"heap_max_mb\":%.1f}",
+                static_cast<int>(sizeof(ImDrawIdx)), str(GL_VERSION).c_str(), str(GL_SHADING_LANGUAGE_VERSION).c_str(),
+                static_cast<double>(emscripten_get_heap_size()) / 1048576.0, static_cast<double>(emscripten_get_heap_max()) / 1048576.0);
+  json = buf;
   return json.c_str();
 }
 

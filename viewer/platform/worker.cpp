@@ -1,8 +1,15 @@
 #include "worker.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace weecbs::platform {
+namespace {
+WorkerStats g_stats;
+}  // namespace
+
+WorkerStats worker_stats() { return g_stats; }
+void reset_worker_stats() { g_stats = WorkerStats{}; }
 
 #ifdef __EMSCRIPTEN__
 bool Worker::threaded() { return false; }
@@ -14,15 +21,24 @@ void Worker::start(std::function<bool()> step) {
 
 void Worker::pump(double budget_s) {
   using clock = std::chrono::steady_clock;
-  const auto end = clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(budget_s));
+  using ms = std::chrono::duration<double, std::milli>;
+  const auto start = clock::now();
+  const auto end = start + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(budget_s));
+  auto t = start;
   while (busy_ && step_) {
-    if (!step_()) {
+    const bool more = step_();
+    const auto now = clock::now();
+    ++g_stats.steps;
+    g_stats.max_step_ms = std::max(g_stats.max_step_ms, ms(now - t).count());
+    t = now;
+    if (!more) {
       busy_ = false;
       step_ = nullptr;
       break;
     }
-    if (clock::now() >= end) break;
+    if (now >= end) break;
   }
+  if (t > start) g_stats.max_pump_ms = std::max(g_stats.max_pump_ms, ms(t - start).count());
 }
 
 void Worker::join() {

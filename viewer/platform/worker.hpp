@@ -11,6 +11,15 @@
 
 namespace weecbs::platform {
 
+// Timings of the web worker's slices since the last reset (natively zero: a thread runs).
+struct WorkerStats {
+  long long steps = 0;
+  double max_step_ms = 0;  // the longest single step(): the floor of a frame during a solve
+  double max_pump_ms = 0;  // the longest slice of one frame
+};
+WorkerStats worker_stats();
+void reset_worker_stats();
+
 class Worker {
  public:
   Worker() = default;

@@ -109,7 +109,7 @@ void draw_ct_view(Run& run, CtUi& ui) {
   }
 
   CanvasFrame f = canvas("##ct", ui.pz);
-  probe("ct_canvas");
+  if (ui.probe) probe("ct_canvas");
   const ImVec2 o = f.min;
   if (ui.fitted_for != &run || ui.fit_request) {
     fit(ui.pz, f.size(), -0.5f, -0.5f, L.max_x + 0.5f, static_cast<float>(L.max_depth) + 0.5f, false, 16, 60, 56);

@@ -19,6 +19,7 @@ struct CtUi {
   int followed = -2;             // node the view last scrolled to
   NodeColoring coloring = NodeColoring::Queue;
   bool labels = true;
+  bool probe = true;  // record "ct_canvas" for tests (off for the compare panel's copies)
   int hovered = -1;
   int drawn_nodes = 0, drawn_edges = 0;  // last frame (bench, tests)
 };

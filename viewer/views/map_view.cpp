@@ -196,6 +196,54 @@ void draw_conflicts(const Ctx& x, const NodeDetail& nd, const Cursor& cur, const
   }
 }
 
+// The selected search's expanded set up to the cursor's pop: a cell per popped cell,
+// coloured by how often it was popped (log scale), as raw quads (thousands of cells).
+void draw_heat(const Ctx& x, const ReplayCache& R, int c0, int r0, int c1, int r1) {
+  if (R.heat_cells == 0) return;
+  static std::vector<std::pair<ImVec2, ImU32>> quads;
+  quads.clear();
+  const float lm = std::log1p(static_cast<float>(std::max<uint32_t>(1, R.heat_max)));
+  for (int32_t c : R.touched) {
+    const uint32_t h = R.heat[c];
+    if (h == 0) continue;
+    const int r = x.g.row(c), col = x.g.col(c);
+    if (col < c0 || col >= c1 || r < r0 || r >= r1) continue;
+    quads.push_back({x.corner(c), with_alpha(ramp_color(0.25f + 0.75f * std::log1p(static_cast<float>(h)) / lm), 170)});
+  }
+  if (quads.empty()) return;
+  const ImVec2 uv = ImGui::GetFontTexUvWhitePixel();
+  const float s = std::max(1.0f, x.cell);
+  x.dl->PrimReserve(static_cast<int>(quads.size()) * 6, static_cast<int>(quads.size()) * 4);
+  for (const auto& [p, col] : quads) x.dl->PrimRectUV(p, ImVec2(p.x + s, p.y + s), uv, uv, col);
+}
+
+void draw_trail(const Ctx& x, const Run& run, const ReplayCache& R) {
+  const TraceData& d = *run.data;
+  const int sid = run.cursor.search;
+  const int agent = d.searches[sid].agent;
+  const float th = std::clamp(x.cell * 0.14f, 2.0f, 5.0f);
+  static std::vector<ImVec2> pts;
+  pts.clear();
+  for (int32_t c : R.trail) pts.push_back(x.centre(c));
+  if (pts.size() >= 2) {
+    x.dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(20, 20, 20, 200), 0, th + 2.5f);
+    x.dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), agent_color(agent), 0, th);
+  }
+  if (x.cell >= 8)
+    for (const ImVec2& p : pts) x.dl->AddCircleFilled(p, th * 0.8f, agent_color(agent));
+  const PopView v = pop_view(d, sid, run.cursor.pop);
+  if (v.cell < 0) return;
+  const ImVec2 p = x.centre(v.cell);
+  const float r = std::max(5.0f, x.cell * 0.48f);
+  x.dl->AddRect(ImVec2(p.x - r, p.y - r), ImVec2(p.x + r, p.y + r), IM_COL32(255, 255, 255, 255), 2, 0, 3);
+  x.dl->AddRect(ImVec2(p.x - r - 2, p.y - r - 2), ImVec2(p.x + r + 2, p.y + r + 2), IM_COL32(0, 0, 0, 220), 2, 0, 1.5f);
+  if (x.cell >= 12) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "pop %lld t=%d", static_cast<long long>(run.cursor.pop), v.t);
+    x.dl->AddText(ImVec2(p.x + r + 3, p.y - r - 2), IM_COL32(20, 20, 20, 255), buf);
+  }
+}
+
 }  // namespace
 
 void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
@@ -220,6 +268,11 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("also draw conflicts and constraints of other times, faint");
     same_line_if_fits(checkbox_width("ids"));
     ImGui::Checkbox("ids", &ui.show_ids);
+    if (cur.search >= 0) {
+      same_line_if_fits(checkbox_width("search"));
+      ImGui::Checkbox("search", &ui.show_replay);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("low-level search #%d: expanded set up to the pop (heat), the popped node and its trail", cur.search);
+    }
     same_line_if_fits(button_width("Fit"));
     if (ImGui::Button("Fit")) ui.fit_request = true;
     if (cur.agent >= 0) {
@@ -247,6 +300,9 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
   const int r0 = std::clamp(static_cast<int>(std::floor(ui.pz.world_y(f.min, f.min.y))), 0, g.height);
   const int r1 = std::clamp(static_cast<int>(std::ceil(ui.pz.world_y(f.min, f.max.y))), 0, g.height);
   draw_grid(x, run, ui, c0, r0, c1, r1);
+  const bool replay = ui.show_replay && cur.search >= 0 && cur.search < static_cast<int>(d.searches.size());
+  const ReplayCache* rc = replay ? &replay_state(run) : nullptr;
+  if (rc) draw_heat(x, *rc, c0, r0, c1, r1);
 
   const int k = d.agents();
   const double t = cur.t;
@@ -300,6 +356,7 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
 
   if (ui.show_constraints) draw_constraints(x, run, nd, ui, t);
   if (ui.show_conflicts) draw_conflicts(x, nd, cur, ui, t);
+  if (rc) draw_trail(x, run, *rc);
 
   // agents at time t
   ui.drawn_agents = 0;
@@ -346,7 +403,11 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
       ImGui::TextDisabled("click: highlight and filter conflicts");
       ImGui::EndTooltip();
     } else if (ui.hovered_cell >= 0) {
-      ImGui::SetTooltip("%s%s", cell_text(g, ui.hovered_cell).c_str(), g.free[ui.hovered_cell] ? "" : " obstacle");
+      if (rc && rc->heat[ui.hovered_cell] > 0)
+        ImGui::SetTooltip("%s popped %u times by search #%d up to pop %lld", cell_text(g, ui.hovered_cell).c_str(), rc->heat[ui.hovered_cell], cur.search,
+                          static_cast<long long>(cur.pop));
+      else
+        ImGui::SetTooltip("%s%s", cell_text(g, ui.hovered_cell).c_str(), g.free[ui.hovered_cell] ? "" : " obstacle");
     }
   }
   if (f.clicked) cur.agent = hovered >= 0 && hovered != cur.agent ? hovered : -1;

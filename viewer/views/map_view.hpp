@@ -1,6 +1,8 @@
 // The map: the grid as a texture (one texel per cell), agents at the cursor's time (moving
 // smoothly between steps), starts and goals, the selected CT node's paths, its conflicts
-// and the constraints of its branch at (cell, t). Reads the Run; moves only its cursor.
+// and the constraints of its branch at (cell, t); with a low-level search selected, its
+// expanded set up to the cursor's pop as a heat map, the popped node and its trail.
+// Reads the Run; moves only its cursor.
 #pragma once
 
 #include "model/run.hpp"
@@ -22,6 +24,7 @@ struct MapUi {
   bool show_ids = true;
   bool show_grid = true;
   bool show_old_path = true;  // the replanned agent's path before this node
+  bool show_replay = true;    // the selected low-level search: expanded set, trail, popped node
   int hovered_agent = -1;
   int hovered_cell = -1;
   int drawn_agents = 0, drawn_path_points = 0;  // last frame (bench, tests)

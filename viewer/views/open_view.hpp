@@ -36,6 +36,7 @@ struct OpenActions {
   int form_preset = -1;           // apply preset to the form (no solve)
   bool solve = false;
   bool cancel = false;
+  bool resume = false;  // a solve paused at a breakpoint goes on
 };
 
 OpenActions draw_open_view(SolveForm& form, const std::vector<BundledInstance>& bundled, const RecentFiles& recent, const Job* job,

@@ -1,0 +1,274 @@
+#include "app_link.hpp"
+
+#include "app.hpp"
+#include "model/file_names.hpp"
+#include "model/solver_flags.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace weecbs::viewer {
+namespace {
+
+int hex(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+// application/x-www-form-urlencoded decoding, as URLSearchParams does it.
+std::string decode(const std::string& s) {
+  std::string out;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '+') {
+      out += ' ';
+    } else if (s[i] == '%' && i + 2 < s.size() && hex(s[i + 1]) >= 0 && hex(s[i + 2]) >= 0) {
+      out += static_cast<char>(hex(s[i + 1]) * 16 + hex(s[i + 2]));
+      i += 2;
+    } else {
+      out += s[i];
+    }
+  }
+  return out;
+}
+
+std::string encode(const std::string& s) {
+  static const char* digits = "0123456789ABCDEF";
+  std::string out;
+  for (unsigned char c : s) {
+    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '.' || c == '_' || c == '~') {
+      out += static_cast<char>(c);
+    } else if (c == ' ') {
+      out += '+';
+    } else {
+      out += '%';
+      out += digits[c >> 4];
+      out += digits[c & 15];
+    }
+  }
+  return out;
+}
+
+bool to_int(const std::string& s, int& out) {
+  if (s.empty() || s.size() > 10) return false;
+  char* end = nullptr;
+  const long v = std::strtol(s.c_str(), &end, 10);
+  if (end != s.c_str() + s.size() || v < 0 || v > 2000000000L) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
+bool to_double(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && std::isfinite(out) && out >= 0;
+}
+
+std::string num_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// The run's flags in one canonical spelling, so links and runs compare as text.
+std::string canonical_flags(const SolverOptions& o) { return flags_text(o); }
+
+int find_bundled(const AppState& s, const std::string& name) {
+  for (size_t i = 0; i < s.bundled.size(); ++i)
+    if (s.bundled[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+bool is_bundled_run(const AppState& s, const Run& r) {
+  return r.origin == RunOrigin::Solve && !s.bundled_dir.empty() && dir_of(r.source_path) == s.bundled_dir &&
+         find_bundled(s, stem_of(r.source_path)) >= 0;
+}
+
+}  // namespace
+
+bool parse_share_link(const std::string& text, ShareLink& out, std::string& error) {
+  out = ShareLink{};
+  std::string t = text;
+  if (!t.empty() && t[0] == '#') t.erase(0, 1);
+  size_t pos = 0;
+  while (pos <= t.size()) {
+    size_t amp = t.find('&', pos);
+    if (amp == std::string::npos) amp = t.size();
+    const std::string part = t.substr(pos, amp - pos);
+    pos = amp + 1;
+    if (part.empty()) continue;
+    const size_t eq = part.find('=');
+    const std::string key = decode(part.substr(0, eq));
+    const std::string value = eq == std::string::npos ? std::string() : decode(part.substr(eq + 1));
+    if (key == "instance") {
+      out.instance = value;
+    } else if (key == "k") {
+      if (!to_int(value, out.k) || out.k < 1) return error = "link: k must be a positive integer, not '" + value + "'", false;
+    } else if (key == "flags") {
+      out.flags = value;
+    } else if (key == "node") {
+      if (!to_int(value, out.node)) return error = "link: node must be a CT node id, not '" + value + "'", false;
+    } else if (key == "t") {
+      if (!to_double(value, out.t)) return error = "link: t must be a time >= 0, not '" + value + "'", false;
+    }  // other keys: ignored (forward compatible)
+  }
+  if (out.instance.empty()) return error = "link: no instance= (a bundled instance's name, e.g. instance=r-loop)", false;
+  return true;
+}
+
+std::string format_share_link(const ShareLink& l) {
+  std::string s = "instance=" + encode(l.instance);
+  if (l.k > 0) s += "&k=" + std::to_string(l.k);
+  if (!l.flags.empty()) s += "&flags=" + encode(l.flags);
+  if (l.node >= 0) s += "&node=" + std::to_string(l.node);
+  if (l.t > 0) s += "&t=" + num_text(l.t);
+  return s;
+}
+
+std::optional<std::string> share_link_of(const App& app) {
+  const AppState& s = app.state();
+  if (s.job) return std::nullopt;
+  const Run* r = app.active_run();
+  if (!r) return s.error.empty() ? std::optional<std::string>("") : std::nullopt;
+  if (!is_bundled_run(s, *r)) return std::string();
+  ShareLink l;
+  l.instance = stem_of(r->source_path);
+  l.k = r->data->agents();
+  l.flags = canonical_flags(r->data->params.solver);
+  l.node = r->cursor.node;
+  if (!r->playback.playing && r->cursor.t > 0) l.t = std::round(r->cursor.t * 100) / 100;
+  return format_share_link(l);
+}
+
+bool open_share_link(App& app, const std::string& text) {
+  AppState& s = app.state();
+  ShareLink l;
+  std::string error;
+  if (!parse_share_link(text, l, error)) {
+    s.error = error;
+    return false;
+  }
+  const int b = find_bundled(s, l.instance);
+  if (b < 0) {
+    s.error = "link: no bundled instance '" + l.instance + "' (File > Bundled instances lists them)";
+    return false;
+  }
+  const BundledInstance& inst = s.bundled[b];
+  const Preset* preset = inst.presets.empty() || !inst.presets.front().error.empty() ? nullptr : &inst.presets.front();
+  SolverOptions options = preset ? preset->parsed.options : SolverOptions{};
+  int k = l.k > 0 ? l.k : (preset && preset->parsed.agents > 0 ? preset->parsed.agents : -1);
+  if (!l.flags.empty()) {
+    try {
+      const SolverFlags f = parse_solver_flags(split_flags(l.flags));
+      options = f.options;
+      if (l.k <= 0 && f.agents > 0) k = f.agents;
+    } catch (const std::exception& e) {
+      s.error = std::string("link: flags: ") + e.what();
+      return false;
+    }
+  }
+  const std::string want = canonical_flags(options);
+
+  auto select = [&](Run& r) {
+    if (l.node >= 0) {
+      if (!r.valid_node(l.node)) {
+        s.error = "link: node " + std::to_string(l.node) + ": the run has nodes 0.." + std::to_string(r.nodes() - 1);
+        return false;
+      }
+      select_node(r, l.node);
+    }
+    if (l.t >= 0) r.cursor.t = std::clamp(l.t, 0.0, static_cast<double>(r.node_detail().makespan));
+    return true;
+  };
+  // the same run already loaded (e.g. the hash changed only its node): no new solve
+  for (size_t i = 0; i < s.runs.size(); ++i) {
+    Run& r = *s.runs[i].run;
+    if (is_bundled_run(s, r) && r.source_path == inst.scen_path && (k <= 0 || r.data->agents() == k) &&
+        canonical_flags(r.data->params.solver) == want) {
+      if (s.job) return false;  // a solve is running: let it end first
+      s.active = static_cast<int>(i);
+      s.error.clear();
+      return select(r);
+    }
+  }
+  if (s.job) {
+    app.cancel_job();
+    app.wait_for_job();
+  }
+  if (!app.prepare_scen(inst.scen_path)) return false;
+  s.form.options = options;
+  s.form.agents = std::clamp(k > 0 ? k : s.form.rows, 1, std::max(1, s.form.rows));
+  if (l.node >= 0) s.pending_node = l.node;
+  else s.pending_node.reset();
+  if (l.t >= 0) s.pending_time = l.t;
+  else s.pending_time.reset();
+  return app.start_solve();
+}
+
+bool app_command(App& app, const std::string& command) {
+  const size_t sp = command.find(' ');
+  const std::string verb = command.substr(0, sp);
+  const std::string arg = sp == std::string::npos ? std::string() : command.substr(sp + 1);
+  if (verb == "export") {
+    if (arg == "trace") return app.export_trace();
+    if (arg == "stats") return app.export_stats();
+    if (arg == "paths") return app.export_paths();
+    if (arg == "png") {
+      if (!app.active_run()) return false;
+      app.export_screenshot();
+      return true;
+    }
+    return false;
+  }
+  if (verb == "cancel") {
+    if (!app.state().job) return false;
+    app.cancel_job();
+    return true;
+  }
+  if (verb == "solve") return app.start_solve();
+  if (verb == "agents") {
+    int k = 0;
+    if (!to_int(arg, k) || k < 1 || app.state().form.rows < 1) return false;
+    app.state().form.agents = std::min(k, app.state().form.rows);
+    return true;
+  }
+  if (verb == "flags") {
+    try {
+      const SolverFlags f = parse_solver_flags(split_flags(arg));
+      SolveForm& form = app.state().form;
+      form.options = f.options;
+      if (f.agents > 0 && form.rows > 0) form.agents = std::min(f.agents, form.rows);
+      if (arg.find("--trace-pops") != std::string::npos) form.trace_pops = f.trace_pops;
+      return true;
+    } catch (const std::exception& e) {
+      app.state().error = std::string("flags: ") + e.what();
+      return false;
+    }
+  }
+  if (verb == "close") {
+    if (!app.active_run()) return false;
+    app.close_run(app.state().active);
+    return true;
+  }
+  Run* r = app.active_run();
+  if (verb == "select") {
+    int id = -1;
+    if (!r || !to_int(arg, id) || !r->valid_node(id)) return false;
+    select_node(*r, id);
+    return true;
+  }
+  if (verb == "time") {
+    double t = 0;
+    if (!r || !to_double(arg, t)) return false;
+    r->cursor.t = std::clamp(t, 0.0, static_cast<double>(r->node_detail().makespan));
+    return true;
+  }
+  return false;
+}
+
+}  // namespace weecbs::viewer

@@ -1,0 +1,299 @@
+#include "model/replay.hpp"
+
+#include "model/run.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace weecbs::viewer {
+
+int64_t recorded_pops(const TraceData& d, int search) {
+  if (search < 0 || search >= static_cast<int>(d.searches.size())) return 0;
+  const TraceSearch& s = d.searches[search];
+  if (s.pop_begin + s.pop_count > d.pops.size()) return 0;
+  return static_cast<int64_t>(s.pop_count);
+}
+
+PopView pop_view(const TraceData& d, int search, int64_t pop) {
+  PopView v;
+  if (pop < 0 || pop >= recorded_pops(d, search)) return v;
+  const size_t i = static_cast<size_t>(d.searches[search].pop_begin + static_cast<uint64_t>(pop));
+  const PopColumns& p = d.pops;
+  v.cell = p.cell[i], v.t = p.t[i], v.g = p.g[i], v.h = p.h[i], v.c = p.c[i];
+  v.f_open = p.f_open[i], v.f_focal = p.f_focal[i], v.f_best = p.f_best[i];
+  v.open = p.open[i], v.focal = p.focal[i];
+  return v;
+}
+
+KeyParts key_parts(const Policy& p, const PopView& v) {
+  KeyParts k;
+  k.kind = p.kind;
+  k.g = v.g, k.h = v.h, k.c = v.c;
+  k.w_h = p.w_h, k.r = p.r;
+  k.f_open = v.f_open;
+  k.f_best = v.f_best;
+  k.w_f = p.w_f();
+  k.bound = k.w_f * v.f_best;
+  switch (p.kind) {
+    case LowLevelKind::Focal:
+      k.lexicographic = true;
+      k.wh_h = v.h;
+      k.primary = v.c;
+      k.secondary = v.g + v.h;
+      break;
+    case LowLevelKind::WF:
+      k.wh_h = p.w_h * v.h;
+      if (p.r_infinite()) {
+        k.lexicographic = true;
+        k.primary = v.c;
+        k.secondary = v.g + k.wh_h;
+      } else {
+        k.wh_r_c = p.w_h * p.r * v.c;
+        k.primary = v.g + k.wh_h + k.wh_r_c;
+        k.secondary = v.g + v.h;
+      }
+      break;
+    case LowLevelKind::WO:
+      k.lexicographic = true;
+      k.wh_h = p.w_h * v.h;
+      k.primary = v.c;
+      k.secondary = v.f_open;
+      break;
+  }
+  return k;
+}
+
+std::string focal_order_text(const Policy& p) {
+  switch (p.kind) {
+    case LowLevelKind::Focal: return "FOCAL by c, then f = g + h, then h";
+    case LowLevelKind::WF:
+      return p.r_infinite() ? "FOCAL by c, then g + w_h h (r = inf)" : "FOCAL by g + w_h h + w_h r c, then f = g + h";
+    case LowLevelKind::WO: return "FOCAL by c, then f_open = g + w_h h, then h";
+  }
+  return "";
+}
+
+std::string open_key_text(const Policy& p) { return p.kind == LowLevelKind::WO ? "f_open = g + w_h h" : "f = g + h"; }
+
+namespace {
+
+uint64_t state_key(int32_t cell, int32_t t) { return static_cast<uint64_t>(static_cast<uint32_t>(cell)) << 32 | static_cast<uint32_t>(t); }
+
+void reset(ReplayCache& R, const Run& run, int search) {
+  const TraceData& d = *run.data;
+  R = ReplayCache{};
+  R.search = search;
+  R.heat.assign(static_cast<size_t>(std::max(0, d.grid.cells())), 0);
+  if (search < 0 || search >= static_cast<int>(d.searches.size())) return;
+  const TraceSearch& s = d.searches[search];
+  if (s.node >= 0 && s.node < run.nodes())
+    for (const Constraint& c : d.constraints_at(s.node))
+      if (c.agent == s.agent && c.type == ConstraintType::Edge) R.edge_cons.push_back(c);
+  const int64_t n = recorded_pops(d, search);
+  const Policy& p = d.params.solver.policy;
+  const double w_f = p.w_f(), w_h = p.kind == LowLevelKind::Focal ? 1.0 : p.w_h;
+  R.bound.resize(static_cast<size_t>(n));
+  R.bound_max.resize(static_cast<size_t>(n));
+  R.g_wh_h.resize(static_cast<size_t>(n));
+  for (int64_t i = 0; i < n; ++i) {
+    const uint64_t k = s.pop_begin + static_cast<uint64_t>(i);
+    R.bound[i] = static_cast<float>(w_f * d.pops.f_best[k]);
+    R.bound_max[i] = i > 0 ? std::max(R.bound_max[i - 1], R.bound[i]) : R.bound[i];
+    R.g_wh_h[i] = static_cast<float>(d.pops.g[k] + w_h * d.pops.h[k]);
+  }
+}
+
+void count_to(ReplayCache& R, const TraceData& d, int64_t target) {
+  if (R.search < 0) return;
+  const uint64_t b = d.searches[R.search].pop_begin;
+  const int32_t* cells = d.pops.cell.data();
+  const size_t nc = R.heat.size();
+  bool dropped = false;
+  while (R.counted < target) {
+    const int32_t c = cells[b + static_cast<uint64_t>(++R.counted)];
+    if (c < 0 || static_cast<size_t>(c) >= nc) continue;
+    if (R.heat[c]++ == 0) R.touched.push_back(c), ++R.heat_cells;
+    R.heat_max = std::max(R.heat_max, R.heat[c]);
+  }
+  while (R.counted > target) {
+    const int32_t c = cells[b + static_cast<uint64_t>(R.counted--)];
+    if (c < 0 || static_cast<size_t>(c) >= nc) continue;
+    if (R.heat[c] == R.heat_max) dropped = true;
+    if (--R.heat[c] == 0) --R.heat_cells;
+  }
+  if (dropped) {  // the maximum may have gone down: rescan the touched cells, drop the zeros
+    R.heat_max = 0;
+    size_t k = 0;
+    for (int32_t c : R.touched)
+      if (R.heat[c] > 0) R.touched[k++] = c, R.heat_max = std::max(R.heat_max, R.heat[c]);
+    R.touched.resize(k);
+  }
+}
+
+bool edge_blocked(const ReplayCache& R, int from, int to, int arrive) {
+  for (const Constraint& c : R.edge_cons)
+    if (c.cell == from && c.cell2 == to && c.t0 == arrive) return true;
+  return false;
+}
+
+void build_trail(ReplayCache& R, const TraceData& d, int64_t pop) {
+  R.trail.clear();
+  R.trail_pops.clear();
+  R.ambiguous_steps = 0;
+  R.trail_complete = true;
+  R.trail_pop = pop;
+  if (R.search < 0 || pop < 0) return;
+  const uint64_t b = d.searches[R.search].pop_begin;
+  const PopColumns& P = d.pops;
+  if (R.states.empty()) {
+    const int64_t n = recorded_pops(d, R.search);
+    R.states.resize(static_cast<size_t>(n));
+    for (int64_t i = 0; i < n; ++i) R.states[i] = {state_key(P.cell[b + i], P.t[b + i]), static_cast<uint32_t>(i)};
+    std::sort(R.states.begin(), R.states.end());
+  }
+  const Grid& G = d.grid;
+  int64_t cur = pop;
+  R.trail.push_back(P.cell[b + cur]);
+  R.trail_pops.push_back(cur);
+  for (int guard = 0; guard < 1 << 20; ++guard) {
+    const int32_t g = P.g[b + cur], t = P.t[b + cur], cell = P.cell[b + cur], c = P.c[b + cur];
+    if (g <= 0) break;
+    const int r0 = G.row(cell), c0 = G.col(cell);
+    const int nb[5][2] = {{r0, c0}, {r0 - 1, c0}, {r0 + 1, c0}, {r0, c0 - 1}, {r0, c0 + 1}};
+    int64_t best = -1;
+    int32_t best_c = 0;
+    int candidates = 0;
+    for (const auto& q : nb) {
+      if (!G.in_bounds(q[0], q[1])) continue;
+      const int from = G.cell(q[0], q[1]);
+      if (!G.is_free(from)) continue;
+      if (from != cell && edge_blocked(R, from, cell, t)) continue;
+      for (int32_t tp : {t - 1, t}) {  // t: time stopped advancing (past the last constrained step)
+        if (tp < 0 || (tp == t && from == cell)) continue;
+        const uint64_t key = state_key(from, tp);
+        auto it = std::lower_bound(R.states.begin(), R.states.end(), ReplayCache::StateRef{key, 0});
+        for (; it != R.states.end() && it->key == key && it->pop < cur; ++it) {
+          const uint64_t i = b + it->pop;
+          if (P.g[i] != g - 1 || P.c[i] > c) continue;
+          ++candidates;
+          if (best < 0 || P.c[i] < best_c || (P.c[i] == best_c && it->pop < best)) best = it->pop, best_c = P.c[i];
+        }
+      }
+    }
+    if (best < 0) {
+      R.trail_complete = false;
+      break;
+    }
+    if (candidates > 1) ++R.ambiguous_steps;
+    cur = best;
+    R.trail.push_back(P.cell[b + cur]);
+    R.trail_pops.push_back(cur);
+  }
+  std::reverse(R.trail.begin(), R.trail.end());
+  std::reverse(R.trail_pops.begin(), R.trail_pops.end());
+}
+
+}  // namespace
+
+const ReplayCache& replay_state(Run& run) {
+  ReplayCache& R = run.replay;
+  if (!run.data) return R;
+  const TraceData& d = *run.data;
+  const int s = run.cursor.search >= 0 && run.cursor.search < static_cast<int>(d.searches.size()) ? run.cursor.search : -1;
+  if (R.search != s || R.heat.size() != static_cast<size_t>(std::max(0, d.grid.cells()))) reset(R, run, s);
+  if (s < 0) return R;
+  const int64_t target = std::clamp<int64_t>(run.cursor.pop, -1, recorded_pops(d, s) - 1);
+  count_to(R, d, target);
+  if (R.trail_pop != target) build_trail(R, d, target);
+  return R;
+}
+
+void select_search(Run& run, int search, int64_t pop) {
+  if (!run.data) return;
+  const TraceData& d = *run.data;
+  if (search < 0 || search >= static_cast<int>(d.searches.size())) {
+    run.cursor.search = -1, run.cursor.pop = -1;
+    return;
+  }
+  const TraceSearch& s = d.searches[search];
+  if (s.node >= 0 && s.node != run.cursor.node && run.valid_node(s.node)) select_node(run, s.node);
+  run.cursor.search = search;
+  run.cursor.agent = s.agent;
+  const int64_t n = recorded_pops(d, search);
+  select_pop(run, pop < 0 ? n - 1 : pop);
+}
+
+void select_pop(Run& run, int64_t pop) {
+  if (!run.data || run.cursor.search < 0) return;
+  const int64_t n = recorded_pops(*run.data, run.cursor.search);
+  run.cursor.pop = n > 0 ? std::clamp<int64_t>(pop, 0, n - 1) : -1;
+  if (run.cursor.pop >= 0) {
+    const PopView v = pop_view(*run.data, run.cursor.search, run.cursor.pop);
+    run.cursor.t = std::clamp(static_cast<double>(v.t), 0.0, static_cast<double>(run.node_detail().makespan));
+    run.playback.playing = false;
+  }
+}
+
+void step_pop(Run& run, int64_t delta) {
+  run.replay_play.playing = false;
+  if (run.cursor.search < 0) {
+    step_search(run, delta >= 0 ? +1 : -1);
+    if (run.cursor.search >= 0) select_pop(run, delta >= 0 ? 0 : recorded_pops(*run.data, run.cursor.search) - 1);
+    return;
+  }
+  select_pop(run, std::max<int64_t>(0, run.cursor.pop) + delta);
+}
+
+int step_search(Run& run, int dir) {
+  if (!run.data) return -1;
+  const TraceData& d = *run.data;
+  const int ns = static_cast<int>(d.searches.size());
+  auto usable = [&](int s) { return d.searches[s].node >= 0 || d.searches[s].expanded > 0; };
+  int s = -1;
+  if (run.cursor.search >= 0) {
+    for (int x = run.cursor.search + dir; x >= 0 && x < ns; x += dir)
+      if (usable(x)) {
+        s = x;
+        break;
+      }
+  } else if (run.valid_node(run.cursor.node) && !d.nodes[run.cursor.node].searches.empty()) {
+    const auto& ss = d.nodes[run.cursor.node].searches;
+    s = dir > 0 ? ss.front() : ss.back();
+  } else if (run.valid_node(run.cursor.node)) {
+    // a node without searches (a bypass): the searches the timeline has next to its choice
+    const WorkSeries& w = run.work_series();
+    const int pos = run.sequence_pos[run.cursor.node];
+    if (pos >= 0)
+      for (int i = w.choice_item[pos] + dir; i >= 0 && i < static_cast<int>(w.timeline.size()); i += dir)
+        if (w.timeline[i].kind == ItemKind::Search) {
+          s = w.timeline[i].index;
+          break;
+        }
+  }
+  if (s >= 0) select_search(run, s, -1);
+  return s;
+}
+
+void advance_replay(Run& run, double dt) {
+  ReplayPlayback& p = run.replay_play;
+  if (!p.playing || !run.data) return;
+  if (run.cursor.search < 0) {
+    p.playing = false;
+    return;
+  }
+  const int64_t n = recorded_pops(*run.data, run.cursor.search);
+  p.carry += dt * p.speed;
+  const int64_t steps = static_cast<int64_t>(std::floor(p.carry));
+  if (steps <= 0) return;
+  p.carry -= static_cast<double>(steps);
+  int64_t next = run.cursor.pop + steps;
+  if (next >= n) {
+    if (p.loop) next = n > 0 ? next % n : -1;
+    else next = n - 1, p.playing = false;
+  }
+  const bool keep = p.playing;
+  select_pop(run, next);
+  p.playing = keep;
+}
+
+}  // namespace weecbs::viewer

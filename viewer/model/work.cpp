@@ -1,0 +1,115 @@
+#include "model/work.hpp"
+
+#include "model/run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+namespace weecbs::viewer {
+
+void build_work(const Run& run, WorkSeries& w) {
+  w = WorkSeries{};
+  w.built = true;
+  if (!run.data) return;
+  const TraceData& d = *run.data;
+  const int S = static_cast<int>(run.sequence.size());
+  const int ns = static_cast<int>(d.searches.size());
+  const int nn = run.nodes();
+
+  // A child's searches run while its parent is expanded: the phase of a search is the
+  // position of its node's parent in the chosen order (the root's searches come first).
+  w.search_phase.assign(ns, -1);
+  int running = -1;
+  for (int s = 0; s < ns; ++s) {
+    const int n = d.searches[s].node;
+    int phase = running;
+    if (n == 0) phase = -1;
+    else if (n > 0 && n < nn) {
+      const int p = d.nodes[n].parent;
+      if (p >= 0 && p < nn && run.sequence_pos[p] >= 0) phase = run.sequence_pos[p];
+    }
+    w.search_phase[s] = phase;
+    running = std::max(running, phase);
+  }
+
+  // timeline: choice e, then the searches it caused (stable in search id within a phase)
+  std::vector<std::vector<int32_t>> by_phase(static_cast<size_t>(S) + 1);
+  for (int s = 0; s < ns; ++s)
+    if (d.searches[s].node >= 0 || d.searches[s].expanded > 0)  // not a gap left by the event cap
+      by_phase[static_cast<size_t>(std::clamp(w.search_phase[s], -1, S - 1) + 1)].push_back(s);
+  w.search_item.assign(ns, -1);
+  w.choice_item.assign(S, -1);
+  w.timeline.reserve(static_cast<size_t>(ns + S));
+  for (int e = -1; e < S; ++e) {
+    if (e >= 0) {
+      w.choice_item[e] = static_cast<int32_t>(w.timeline.size());
+      w.timeline.push_back({ItemKind::Choice, e});
+    }
+    for (int s : by_phase[static_cast<size_t>(e + 1)]) {
+      w.search_item[s] = static_cast<int32_t>(w.timeline.size());
+      w.timeline.push_back({ItemKind::Search, s});
+    }
+  }
+
+  // per call
+  w.pops_per_call.assign(ns, 0);
+  w.open_end.assign(ns, 0);
+  w.focal_end.assign(ns, 0);
+  std::vector<int64_t> pops_in_phase(static_cast<size_t>(S) + 1, 0), calls_in_phase(static_cast<size_t>(S) + 1, 0);
+  for (int s = 0; s < ns; ++s) {
+    const TraceSearch& x = d.searches[s];
+    const int64_t e = static_cast<int64_t>(x.expanded);
+    w.pops_per_call[s] = static_cast<float>(e);
+    if (x.pop_count > 0) {
+      const uint64_t last = x.pop_begin + x.pop_count - 1;
+      if (last < d.pops.size()) w.open_end[s] = static_cast<float>(d.pops.open[last]), w.focal_end[s] = static_cast<float>(d.pops.focal[last]);
+    }
+    const size_t ph = static_cast<size_t>(std::clamp(w.search_phase[s], -1, S - 1) + 1);
+    pops_in_phase[ph] += e;
+    if (w.search_item[s] >= 0) ++calls_in_phase[ph];
+    w.total_pops += e;
+    if (e > w.max_pops) w.max_pops = e, w.max_pops_search = s;
+  }
+  w.root_pops = pops_in_phase[0];
+
+  // per choice: cumulative pops, cost, f, frontier LB
+  w.cum_pops.assign(S, 0);
+  w.calls.assign(S, 0);
+  w.cost.assign(S, 0);
+  w.f.assign(S, 0);
+  w.lb.assign(S, 0);
+  int64_t cum = w.root_pops;
+  std::vector<std::vector<int32_t>> enters(static_cast<size_t>(S) + 1);  // by the choice after which a node is open
+  for (int n = 0; n < nn; ++n) {
+    const TraceNode& x = d.nodes[n];
+    if (!enters_frontier(x)) continue;
+    int after = -1;
+    if (x.parent >= 0 && x.parent < nn) {
+      after = run.sequence_pos[x.parent];
+      if (after < 0) continue;  // a child of a node never chosen: not generated as far as the trace says
+    }
+    enters[static_cast<size_t>(std::min(after, S - 1) + 1)].push_back(n);
+  }
+  using Entry = std::pair<double, int32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  float last_lb = 0;
+  for (int e = 0; e < S; ++e) {
+    for (int n : enters[static_cast<size_t>(e)]) open.push({static_cast<double>(d.nodes[n].lb + d.nodes[n].h), n});
+    while (!open.empty()) {
+      const int pos = run.sequence_pos[open.top().second];
+      if (pos >= 0 && pos < e) open.pop();  // chosen before: no longer open
+      else break;
+    }
+    if (!open.empty()) last_lb = static_cast<float>(open.top().first);
+    w.lb[e] = last_lb;
+    const TraceNode& x = d.nodes[run.sequence[e]];
+    w.cost[e] = static_cast<float>(x.cost);
+    w.f[e] = static_cast<float>(x.lb + x.h);
+    cum += pops_in_phase[static_cast<size_t>(e) + 1];
+    w.cum_pops[e] = static_cast<float>(cum);
+    w.calls[e] = static_cast<float>(calls_in_phase[static_cast<size_t>(e) + 1]);
+  }
+}
+
+}  // namespace weecbs::viewer
