@@ -4,7 +4,9 @@
 #  2. a bundled instance solved in the app, two CT nodes selected: both shots are not blank
 #     and they differ (the selection changes the map, the tree and the inspector);
 #  3. solver flags as weecbs takes them, --select-node and --time reach the state;
-#  4. a malformed map: exit code 2, still a screenshot, no crash.
+#  4. a malformed map: exit code 2, still a screenshot, no crash;
+#  5. the analysis panels: the low-level replay at a chosen search and pop, and an r sweep run
+#     in the app (its CSV has one row per setting, every setting solved), both not blank.
 # Exit 77 = skipped (no xvfb-run on this machine).
 set -eu
 viewer="$1"; check="$2"; outdir="$3"; maps="$4"
@@ -42,4 +44,17 @@ set -e
 test "$rc" -eq 2 || { echo "bad map: exit $rc, expected 2"; cat "$outdir/bad.txt"; exit 1; }
 grep -q 'bad.map:5' "$outdir/bad.txt" || { echo "no file:line in the message"; cat "$outdir/bad.txt"; exit 1; }
 "$check" "$outdir/bad.png" 1280 800
+x "$maps/corridor-swap.scen" --panel replay --select-search 1 --pop 3 \
+  --screenshot "$outdir/replay.png" --frames 5 --print-state > "$outdir/replay.txt"
+"$check" "$outdir/replay.png" 1280 800
+grep -q '"tab":"replay"' "$outdir/replay.txt" || { echo "replay panel not open"; cat "$outdir/replay.txt"; exit 1; }
+grep -q '"search":1,"pop":3,' "$outdir/replay.txt" || { echo "search/pop not selected"; cat "$outdir/replay.txt"; exit 1; }
+
+x "$maps/r-loop.scen" --panel sweep --sweep-r inf,8,2 --sweep-csv "$outdir/sweep.csv" \
+  --screenshot "$outdir/sweep.png" --frames 5 > /dev/null
+"$check" "$outdir/sweep.png" 1280 800
+"$check" --differ "$outdir/replay.png" "$outdir/sweep.png" 0.1
+# Header + the EECBS/ECBS baseline + three r values, all solved.
+test "$(wc -l < "$outdir/sweep.csv")" -eq 5 || { echo "sweep CSV rows:"; cat "$outdir/sweep.csv"; exit 1; }
+test "$(grep -c ',solved,' "$outdir/sweep.csv")" -eq 4 || { echo "a sweep setting did not solve"; cat "$outdir/sweep.csv"; exit 1; }
 echo "screenshot tests passed"
