@@ -18,17 +18,20 @@ uint32_t mix(uint64_t x) {  // splitmix64 finaliser: seeded, deterministic tie-b
   return static_cast<uint32_t>(x ^ (x >> 31));
 }
 
-// Min-heaps on std heap algorithms (which build max-heaps): "a after b".
+// Min-heaps on std heap algorithms (which build max-heaps): "a after b". Total orders (the
+// node index breaks the last ties), so libstdc++ and libc++ (the wasm build) pop alike.
 struct OpenAfter {
   bool operator()(const LowLevelSearch::OpenEntry& a, const LowLevelSearch::OpenEntry& b) const {
-    return a.f > b.f || (a.f == b.f && a.h > b.h);
+    if (a.f != b.f) return a.f > b.f;
+    return a.h > b.h || (a.h == b.h && a.node > b.node);
   }
 };
 inline size_t slot_of(uint64_t key) { return static_cast<size_t>((key * 0x9e3779b97f4a7c15ULL) >> 32); }
 
 struct FocalAfter {
   bool operator()(const LowLevelSearch::FocalEntry& a, const LowLevelSearch::FocalEntry& b) const {
-    return a.k1 > b.k1 || (a.k1 == b.k1 && a.k2 > b.k2);
+    if (a.k1 != b.k1) return a.k1 > b.k1;
+    return a.k2 > b.k2 || (a.k2 == b.k2 && a.node > b.node);
   }
 };
 

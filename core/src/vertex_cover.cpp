@@ -17,7 +17,8 @@ struct ExactCover {
 
   ExactCover(const std::vector<std::vector<std::pair<int, int>>>& a, long b) : adj(a), x(a.size(), 0), order(a.size()), pos(a.size()), budget(b) {
     std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int p, int q) { return adj[p].size() > adj[q].size(); });
+    // ties by index: std::sort is not stable, and the budget makes the order matter
+    std::sort(order.begin(), order.end(), [&](int p, int q) { return adj[p].size() != adj[q].size() ? adj[p].size() > adj[q].size() : p < q; });
     for (size_t i = 0; i < order.size(); ++i) pos[order[i]] = static_cast<int>(i);
     for (size_t v = 0; v < adj.size(); ++v)
       for (auto [u, w] : adj[v]) best += u > static_cast<int>(v) ? w : 0;  // one endpoint per edge: feasible
@@ -85,7 +86,9 @@ int min_weighted_vertex_cover(int n, const std::vector<WeightedEdge>& edges, int
       for (int v : members)
         for (auto [u, w] : adj[v])
           if (u > v) es.push_back({v, u, w});
-      std::sort(es.begin(), es.end(), [](const WeightedEdge& a, const WeightedEdge& b) { return a.w > b.w; });
+      std::sort(es.begin(), es.end(), [](const WeightedEdge& a, const WeightedEdge& b) {
+        return a.w != b.w ? a.w > b.w : (a.u != b.u ? a.u < b.u : a.v < b.v);  // total: same on every std library
+      });
       std::vector<char> used(n, 0);
       for (const WeightedEdge& e : es)
         if (!used[e.u] && !used[e.v]) used[e.u] = used[e.v] = 1, total += e.w;

@@ -75,6 +75,27 @@ export async function waitForState(page, predicateSource, timeout = 10000) {
   return page.evaluate(() => window.weecbsState());
 }
 
+// Waits until the app has drawn `n` more frames than now.
+export async function nextFrames(page, n = 1, timeout = 20000) {
+  const f = await page.evaluate(() => window.weecbsState().frame);
+  return waitForState(page, `s.frame >= ${f + n}`, timeout);
+}
+
+// A mouse drag the app sees whatever the frame rate: ImGui reads the mouse once a frame, so
+// each event waits for a frame (a slow, loaded machine may draw only a few frames a second).
+export async function drag(page, from, to, steps = 8) {
+  await page.mouse.move(from.x, from.y);
+  await nextFrames(page, 2);
+  await page.mouse.down();
+  await nextFrames(page, 2);
+  for (let i = 1; i <= steps; ++i) {
+    await page.mouse.move(from.x + ((to.x - from.x) * i) / steps, from.y + ((to.y - from.y) * i) / steps);
+    await nextFrames(page);
+  }
+  await page.mouse.up();
+  await nextFrames(page, 2);
+}
+
 // The MovingAI benchmark folder (maps/, scen-random/): $WEECBS_BENCH_DIR, else the shared
 // copy next to the checkout (as the CMake build looks for it); null if absent.
 export function benchDir() {

@@ -3,7 +3,7 @@
 // a resize re-tiles.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serve, launch, watchErrors, waitForFrames, waitForState } from './harness.mjs';
+import { serve, launch, watchErrors, waitForFrames, waitForState, drag } from './harness.mjs';
 
 let server, url, browser, page, errors;
 
@@ -45,19 +45,16 @@ test('recent files and a moved window are written to localStorage', async () => 
   const start = windowRect(await page.evaluate(() => window.weecbsLayout()), 'stats');
   assert.ok(start, 'the Stats window is in the layout');
   // drag the Stats window by its title bar
-  await page.mouse.move(start.x + 80, start.y + 8);
-  await page.mouse.down();
-  await page.mouse.move(start.x + 280, start.y - 150, { steps: 8 });
-  await page.mouse.up();
+  await drag(page, { x: start.x + 80, y: start.y + 8 }, { x: start.x + 280, y: start.y - 150 });
   await page.waitForFunction(() => {
     const ini = localStorage.getItem('weecbs:imgui.ini') || '';
     return ini.startsWith('; weecbs display 1280x800\n') && /###stats\]\nPos=/.test(ini);
-  }, null, { timeout: 10000 });
+  }, null, { timeout: 30000 });
   moved = windowRect(await page.evaluate(() => window.weecbsLayout()), 'stats');
   assert.ok(moved.x >= start.x + 150 && moved.y <= start.y - 100, JSON.stringify({ start, moved }));
   // saved within about a second (io.IniSavingRate)
   await page.waitForFunction((m) => (localStorage.getItem('weecbs:imgui.ini') || '').includes(`###stats]\nPos=${m.x},${m.y}\n`),
-    moved, { timeout: 10000 });
+    moved, { timeout: 30000 });  // frames may be slow on a loaded machine
 });
 
 test('after a reload: the recent list and the layout are back, and opening a run keeps it', async () => {
