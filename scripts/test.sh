@@ -13,8 +13,13 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # fresh machine, seconds after), then the page (build-web.sh). WEECBS_SKIP_WEB=1 skips both
 # (the browser tests then run against an older site if one exists, else are not registered).
 if [ "${WEECBS_SKIP_WEB:-0}" != 1 ]; then
-  "$root/scripts/setup-web.sh"
-  "$root/scripts/build-web.sh"
+  # A toolchain that cannot be installed here (no network to apt or npm) skips the browser
+  # tests loudly instead of failing the native suite; a page that does not build fails.
+  if "$root/scripts/setup-web.sh"; then
+    "$root/scripts/build-web.sh"
+  else
+    echo "test: WARNING: setup-web.sh failed: the browser tests (web.*) are NOT run" >&2
+  fi
 fi
 "$root/scripts/build.sh"
 rc=0

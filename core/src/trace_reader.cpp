@@ -625,9 +625,14 @@ TraceData read_trace(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) throw TraceError(path + ": is a folder, not a trace file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw TraceError(path + ": cannot open the trace");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return read_trace_string(ss.str(), path);
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec || size == 0) throw TraceError(path + ": empty file (not a trace)");
+  // Parsed from the stream: memory holds the loaded arrays, never the file's text too.
+  TraceData d;
+  Reader r(d, path, static_cast<size_t>(size));
+  nlohmann::json::sax_parse(in, &r, nlohmann::json::input_format_t::json, true);
+  r.finish();
+  return d;
 }
 
 }  // namespace weecbs
