@@ -9,7 +9,7 @@ viewer="${WEECBS_BUILD_DIR:-$root/build}/viewer/weecbs-viewer"
 if [ "$#" -eq 0 ]; then set -- "$root/maps/corridor-swap.scen"; fi
 if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ]; then
   echo "start: no display; run the viewer under Xvfb, e.g. xvfb-run -a $viewer $*" >&2
-  echo "start: or open the web build: scripts/build-web.sh && scripts/serve-web.py" >&2
+  echo "start: or open it in a browser: bash scripts/web.sh (serves http://127.0.0.1:8000/)" >&2
   exit 0
 fi
 exec "$viewer" "$@"
