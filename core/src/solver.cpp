@@ -104,9 +104,22 @@ void Solver::progress_tick() {
 
 size_t Solver::memory_bytes() const {
   size_t b = dist_.data.bytes() + store_.bytes() + table_.bytes() + ll_.bytes() + queues_.bytes();
-  b += nodes_.size() * sizeof(CTNode) + undo_.capacity() * sizeof(Undo) + mdd_cache_bytes_;
-  b += stats_.hl_generated * 64;  // constraints, deltas and conflict lists, roughly
+  b += nodes_.size() * sizeof(CTNode) + undo_.capacity() * sizeof(Undo) + mdd_cache_bytes_ + node_heap_bytes_;
+  b += pair_cache_.size() * 48 + pair_cache_.bucket_count() * sizeof(void*);
   return b;
+}
+
+// A node's vectors once it is complete: most of a long search's memory is the conflict lists
+// of the generated, not yet expanded nodes. 16 bytes per allocation for malloc's headers.
+void Solver::account(const CTNode& n) {
+  node_heap_bytes_ += n.constraints.capacity() * sizeof(Constraint) + n.deltas.capacity() * sizeof(PathDelta) +
+                      n.conflicts.capacity() * sizeof(Conflict) + 3 * 16;
+}
+
+void Solver::release_conflicts(CTNode& n) {
+  node_heap_bytes_ -= std::min(node_heap_bytes_, n.conflicts.capacity() * sizeof(Conflict));
+  n.conflicts.clear();
+  n.conflicts.shrink_to_fit();
 }
 
 void Solver::finish_aborted(const LLResult& r) {
@@ -185,6 +198,7 @@ void Solver::step_root() {
 
   root.num_conflicts = static_cast<int32_t>(root.conflicts.size());
   root.d = count_pairs(root.conflicts);
+  account(root);
   if (!pp && !compute_h(root) && stats_.status == Status::Running) {
     finish(Status::NoSolution);
     return;
@@ -476,6 +490,7 @@ int Solver::generate_child(int parent, const std::vector<Constraint>& cons) {
       undo_top();
       c.status = NodeStatus::Infeasible;
       c.conflicts.clear();
+      c.conflicts.shrink_to_fit();
       if (obs_) obs_->ct_generated(*this, c);
       return -1;
     }
@@ -487,6 +502,7 @@ int Solver::generate_child(int parent, const std::vector<Constraint>& cons) {
   }
   c.num_conflicts = static_cast<int32_t>(c.conflicts.size());
   c.d = count_pairs(c.conflicts);
+  account(c);
   c.h = static_cast<int32_t>(std::max<int64_t>(0, p.g + p.h - c.g));  // pathmax
   c.h_computed = opt_.heuristic == HeuristicKind::Zero;  // else computed when selected
   ++stats_.hl_generated;
@@ -517,10 +533,10 @@ bool Solver::try_bypass(int id, const std::vector<int>& children, Queue) {
     b.h = n.h;
     b.h_computed = n.h_computed;
     b.h_hat = n.h_hat;
+    account(b);
     for (int x : children) {
       nodes_[x].status = NodeStatus::Discarded;
-      nodes_[x].conflicts.clear();
-      nodes_[x].conflicts.shrink_to_fit();
+      release_conflicts(nodes_[x]);
       --stats_.hl_generated;  // discarded children do not count as generated CT nodes
       if (obs_) obs_->ct_generated(*this, nodes_[x]);
     }
@@ -601,8 +617,8 @@ void Solver::expand(int id, Queue q) {
       push(cid);
     }
   }
-  n.conflicts.clear();  // the trace has them; keep memory flat
-  n.conflicts.shrink_to_fit();
+  release_conflicts(n);  // the trace has them; keep memory flat
+  node_heap_bytes_ += n.children.capacity() * sizeof(int32_t);
 }
 
 }  // namespace weecbs

@@ -120,8 +120,8 @@ int Solver::pair_lower_bound(int a, int b, int node) {
     for (const auto& branch : split.branch) {
       Sub child = cur;
       child.cons.insert(child.cons.end(), branch.begin(), branch.end());
-      bool ok = true;
-      for (int i = 0; i < 2 && ok; ++i) {
+      bool feasible = true;
+      for (int i = 0; i < 2 && feasible; ++i) {
         bool hit = false;  // replan the agents whose path breaks a new constraint
         const std::vector<int32_t>& p = child.path[i];
         for (const Constraint& k : branch) {
@@ -131,9 +131,9 @@ int Solver::pair_lower_bound(int a, int b, int node) {
             hit = true;
           }
         }
-        if (hit) ok = plan_one(child, i);
+        if (hit) feasible = plan_one(child, i);
       }
-      if (ok) open.push_back(std::move(child));
+      if (feasible) open.push_back(std::move(child));
     }
   }
   if (stats_.status == Status::Running) pair_cache_[key] = result;

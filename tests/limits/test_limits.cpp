@@ -145,9 +145,9 @@ TEST_CASE("memory limit: a run that needs more ends with status memory", "[limit
 }
 
 // The limit is about the memory the run really uses: sample the heap in use and the resident
-// set during the solve. [!mayfail]: the solver's estimate (Solver::memory_bytes) misses most
-// of what a long search holds (reported to the lead); remove the tag once it holds.
-TEST_CASE("memory limit: the memory in use stays near the limit", "[limits][!mayfail]") {
+// set during the solve (Solver::memory_bytes counts the CT nodes' conflict lists, deltas and
+// constraints, which dominate a long search).
+TEST_CASE("memory limit: the memory in use stays near the limit", "[limits]") {
   Instance inst = load_instance(testing::bench_map("random-32-32-20"), testing::bench_scen("random-32-32-20", 1), 300);
   const int64_t mb = 16;
   SolverOptions o;

@@ -124,6 +124,9 @@ class Solver {
   MddBuilder mdd_;
   std::unordered_map<uint64_t, std::vector<int32_t>> mdd_cache_;
   size_t mdd_cache_bytes_ = 0;
+  size_t node_heap_bytes_ = 0;  // the CT nodes' own vectors (constraints, deltas, conflicts, children)
+  void account(const CTNode& n);
+  void release_conflicts(CTNode& n);
   CTQueues queues_;
   struct PairKey {
     int a, b, ka, kb;
