@@ -62,11 +62,9 @@ size_t heap_in_use() {
 
 // The wall clock from constructing the solver to solve() returning, and the solver's own
 // runtime_s (what the CLI prints), both within the limit + 0.2 s.
-// [!mayfail]: Solver::begin() zero-fills the k x cells distance tables (131 MB here) in one
-// step the deadline cannot interrupt; on this VM the page faults take 0.5-1.1 s under load,
-// so short limits overshoot by up to ~0.9 s (reported to the lead). Remove the tag once
-// begin() is cheap.
-TEST_CASE("time limit holds within 0.2 s on the biggest maps with 1000 agents", "[limits][timing][!mayfail]") {
+// The k x cells distance tables (131 MB here) come from one pre-faulted mapping (BigBuffer),
+// not a zero-fill page by page, so even the 0.5 s limit holds on a loaded VM (+0.03 s seen).
+TEST_CASE("time limit holds within 0.2 s on the biggest maps with 1000 agents", "[limits][timing]") {
   const Config configs[] = {{"eecbs focal w=1.2", HighLevel::EECBS, LowLevelKind::Focal, 1.2, INFINITY, 1},
                             {"ecbs wf w=2 r=5 wh=8", HighLevel::ECBS, LowLevelKind::WF, 2, 5, 8},
                             {"eecbs wo w=2 wh=1.5", HighLevel::EECBS, LowLevelKind::WO, 2, INFINITY, 1.5},
