@@ -31,17 +31,35 @@ void restore_layout(ImVec2 display) {
 
 bool layout_restored() { return g_restored; }
 
-std::string layout_text() {
+namespace {
+std::string g_saved;  // the text last stored
+
+std::string ini_text() {
   size_t n = 0;
   const char* ini = ImGui::SaveIniSettingsToMemory(&n);
   return size_line(ImGui::GetIO().DisplaySize) + std::string(ini, n);
+}
+
+void store(const std::string& text) {
+  if (text == g_saved) return;
+  store_setting("imgui.ini", text);
+  g_saved = text;
+}
+}  // namespace
+
+std::string layout_text() {
+  // SaveIniSettingsToMemory also cancels ImGui's pending save (it zeroes the dirty timer), so
+  // a read between a window move and its save would lose the move: store what was read.
+  std::string text = ini_text();
+  store(text);
+  return text;
 }
 
 void save_layout_if_changed() {
   ImGuiIO& io = ImGui::GetIO();
   if (!io.WantSaveIniSettings) return;
   io.WantSaveIniSettings = false;
-  store_setting("imgui.ini", layout_text());
+  store(ini_text());
 }
 
 }  // namespace weecbs::platform
