@@ -44,16 +44,21 @@
 
   // The app's shareable link -> the URL hash. replaceState: no history entry per click and no
   // hashchange event; debounced, since browsers throttle frequent history updates.
+  // ownHash: the hash the page last wrote or took in. A hash someone else set since (a pasted
+  // link, a test) wins: the pending write of the app's old link is dropped, hashchange opens it.
   let hashTimer = null;
   let pendingHash = '';
+  let ownHash = window.location.hash;
   function setHash(link) {
     pendingHash = link;
     if (hashTimer !== null) return;
     hashTimer = setTimeout(function () {
       hashTimer = null;
+      if (window.location.hash !== ownHash) return;
       const url = window.location.pathname + window.location.search + (pendingHash ? '#' + pendingHash : '');
       if (url !== window.location.pathname + window.location.search + window.location.hash)
         history.replaceState(history.state, '', url);
+      ownHash = window.location.hash;
     }, 150);
   }
 
@@ -172,6 +177,8 @@
   // A link edited or pasted into the address bar while the page is open (the hash at load
   // is read by the app itself before its first frame).
   window.addEventListener('hashchange', function () {
+    ownHash = window.location.hash;
+    if (hashTimer !== null) { clearTimeout(hashTimer); hashTimer = null; }
     if (!ready) return;
     const link = window.location.hash.replace(/^#/, '');
     if (link) Module.ccall('weecbs_open_link', 'number', ['string'], [link]);
