@@ -4,26 +4,18 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { serve, launch, watchErrors, waitForFrames, waitForState } from './harness.mjs';
+import { openSession, waitForFrames, waitForState } from './harness.mjs';
 import { decodePng, drawnStats } from './png.mjs';
 
 const maps = new URL('../../maps/', import.meta.url);
-let server, url, browser, page, errors;
+let session, url, browser, page, errors;
 
 before(async () => {
-  ({ server, url } = await serve());
-  browser = await launch();
-  const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
-  page = await context.newPage();
-  errors = watchErrors(page);
-  await page.goto(url);
-  await waitForFrames(page, 3);
+  session = await openSession({ acceptDownloads: true });
+  ({ url, browser, page, errors } = session);
 });
 
-after(async () => {
-  await browser?.close();
-  server?.close();
-});
+after(async () => { await session?.close(); });
 
 // Drops files on the canvas the way a browser does (a DragEvent with a DataTransfer).
 async function drop(files) {

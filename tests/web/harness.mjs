@@ -51,6 +51,21 @@ export async function launch() {
   });
 }
 
+// One test file's browser: the site served on 127.0.0.1, Chromium, a 1280x800 page collecting
+// its errors, and (unless load is false) the page loaded to its third frame.
+export async function openSession({ acceptDownloads = false, load = true } = {}) {
+  const { server, url } = await serve();
+  const browser = await launch();
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads });
+  const page = await context.newPage();
+  const errors = watchErrors(page);
+  if (load) {
+    await page.goto(url);
+    await waitForFrames(page, 3);
+  }
+  return { server, url, browser, page, errors, close: async () => { await browser.close(); server.close(); } };
+}
+
 // Collects page errors so a test can assert there were none.
 export function watchErrors(page) {
   const errors = [];

@@ -4,25 +4,20 @@
 // browser opening the same link gets the same tree and node.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serve, launch, watchErrors, waitForFrames, waitForState } from './harness.mjs';
+import { openSession, watchErrors, waitForFrames, waitForState } from './harness.mjs';
 
-let server, url, browser, page, errors;
+let session, url, browser, page, errors;
 
 function hashParams(hash) {
   return Object.fromEntries(new URLSearchParams(hash.replace(/^#/, '')));
 }
 
 before(async () => {
-  ({ server, url } = await serve());
-  browser = await launch();
-  page = await (await browser.newContext({ viewport: { width: 1280, height: 800 } })).newPage();
-  errors = watchErrors(page);
+  session = await openSession({ load: false });
+  ({ url, browser, page, errors } = session);
 });
 
-after(async () => {
-  await browser?.close();
-  server?.close();
-});
+after(async () => { await session?.close(); });
 
 test('a link opens the bundled instance solved, at its node', async () => {
   await page.goto(url + '#instance=eecbs-queues&node=7');

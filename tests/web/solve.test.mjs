@@ -7,28 +7,21 @@ import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
 import { existsSync } from 'node:fs';
 import path from 'node:path';
-import { serve, launch, watchErrors, waitForFrames, waitForState, benchDir } from './harness.mjs';
+import { openSession, waitForFrames, waitForState, benchDir } from './harness.mjs';
 
 const bench = benchDir();
 const mapFile = bench && path.join(bench, 'maps', 'random-32-32-20.map');
 const scenFile = bench && path.join(bench, 'scen-random', 'random-32-32-20-random-1.scen');
 const have = bench && existsSync(mapFile) && existsSync(scenFile);
 
-let server, url, browser, page, errors;
+let session, url, browser, page, errors;
 
 before(async () => {
-  ({ server, url } = await serve());
-  browser = await launch();
-  page = await (await browser.newContext({ viewport: { width: 1280, height: 800 } })).newPage();
-  errors = watchErrors(page);
-  await page.goto(url);
-  await waitForFrames(page, 3);
+  session = await openSession();
+  ({ url, browser, page, errors } = session);
 });
 
-after(async () => {
-  await browser?.close();
-  server?.close();
-});
+after(async () => { await session?.close(); });
 
 // Records the gaps between animation frames in the page until stopped.
 async function startFrameWatch() {

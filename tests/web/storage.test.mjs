@@ -3,9 +3,9 @@
 // a resize re-tiles.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { serve, launch, watchErrors, waitForFrames, waitForState, drag } from './harness.mjs';
+import { openSession, waitForFrames, waitForState, drag } from './harness.mjs';
 
-let server, url, browser, page, errors;
+let session, url, browser, page, errors;
 
 function windowRect(ini, id) {
   const m = new RegExp(`\\[Window\\]\\[[^\\]\\n]*###${id}\\]\\nPos=(-?\\d+),(-?\\d+)\\nSize=(\\d+),(\\d+)`).exec(ini);
@@ -20,18 +20,11 @@ async function openFirstBundled() {
 }
 
 before(async () => {
-  ({ server, url } = await serve());
-  browser = await launch();
-  page = await (await browser.newContext({ viewport: { width: 1280, height: 800 } })).newPage();
-  errors = watchErrors(page);
-  await page.goto(url);
-  await waitForFrames(page, 3);
+  session = await openSession();
+  ({ url, browser, page, errors } = session);
 });
 
-after(async () => {
-  await browser?.close();
-  server?.close();
-});
+after(async () => { await session?.close(); });
 
 let moved;
 

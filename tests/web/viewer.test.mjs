@@ -4,17 +4,14 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { serve, launch, watchErrors, waitForFrames, waitForState } from './harness.mjs';
+import { openSession, waitForFrames, waitForState } from './harness.mjs';
 import { decodePng, drawnStats } from './png.mjs';
 
-let server, url, browser, page, errors;
+let session, url, browser, page, errors;
 
 before(async () => {
-  ({ server, url } = await serve());
-  browser = await launch();
-  const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, acceptDownloads: true });
-  page = await context.newPage();
-  errors = watchErrors(page);
+  session = await openSession({ acceptDownloads: true, load: false });
+  ({ url, browser, page, errors } = session);
   const t0 = Date.now();
   await page.goto(url + '?select-node=2&time=1.5');
   const state = await waitForFrames(page, 3);
@@ -22,10 +19,7 @@ before(async () => {
   assert.equal(state.frame >= 3, true);
 });
 
-after(async () => {
-  await browser?.close();
-  server?.close();
-});
+after(async () => { await session?.close(); });
 
 test('state hook reports the app state and URL options', async () => {
   const s = await page.evaluate(() => window.weecbsState());
