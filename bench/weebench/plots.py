@@ -50,6 +50,25 @@ def _line_label(setting, axes):
     return setting + (f" [{axes.replace(';', ', ')}]" if axes else "")
 
 
+def _finish_map_grid(plt, fig, axs, nmaps, nr, nc, path, title):
+    """The per-map grids' common end: blank spare axes, one legend (the fullest subplot's),
+    the title, layout and the PNG."""
+    for ax in list(axs.flat)[nmaps:]:
+        ax.axis("off")
+    handles, labels = [], []
+    for ax in axs.flat:
+        h, l = ax.get_legend_handles_labels()
+        if len(l) > len(labels):
+            handles, labels = h, l
+    if labels:
+        fig.legend(handles, labels, loc="lower center", ncol=_ncol(labels, nc), fontsize=7)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout(rect=(0, _legend_room(labels, nc, nr), 1, 0.96))
+    _save(fig, path)
+    plt.close(fig)
+    return True
+
+
 def speedup_vs_agents(rows, path, title):
     """Per map: median over scens of T_baseline / T_method where both solved (timeouts left out, as
     the paper's plots do), one line per method setting and axis values."""
@@ -81,20 +100,8 @@ def speedup_vs_agents(rows, path, title):
         ax.set_xlabel("agents", fontsize=8)
         ax.set_ylabel("speedup", fontsize=8)
         ax.tick_params(labelsize=7)
-    for ax in list(axs.flat)[len(maps):]:
-        ax.axis("off")
-    handles, labels = axs.flat[0].get_legend_handles_labels()
-    for ax in axs.flat:
-        h, l = ax.get_legend_handles_labels()
-        if len(l) > len(labels):
-            handles, labels = h, l
-    if labels:
-        fig.legend(handles, labels, loc="lower center", ncol=_ncol(labels, nc), fontsize=7)
-    fig.suptitle(title + " (median over scens; solid: target conflicts counted, dashed: not)", fontsize=10)
-    fig.tight_layout(rect=(0, _legend_room(labels, nc, nr), 1, 0.96))
-    _save(fig, path)
-    plt.close(fig)
-    return True
+    return _finish_map_grid(plt, fig, axs, len(maps), nr, nc, path,
+                            title + " (median over scens; solid: target conflicts counted, dashed: not)")
 
 
 def success_vs_agents(rows, path, title):
@@ -122,20 +129,8 @@ def success_vs_agents(rows, path, title):
         ax.set_xlabel("agents", fontsize=8)
         ax.set_ylabel("success rate", fontsize=8)
         ax.tick_params(labelsize=7)
-    for ax in list(axs.flat)[len(maps):]:
-        ax.axis("off")
-    handles, labels = [], []
-    for ax in axs.flat:
-        h, l = ax.get_legend_handles_labels()
-        if len(l) > len(labels):
-            handles, labels = h, l
-    if labels:
-        fig.legend(handles, labels, loc="lower center", ncol=_ncol(labels, nc), fontsize=7)
-    fig.suptitle(title + " (solid: target conflicts counted, dashed: not)", fontsize=10)
-    fig.tight_layout(rect=(0, _legend_room(labels, nc, nr), 1, 0.96))
-    _save(fig, path)
-    plt.close(fig)
-    return True
+    return _finish_map_grid(plt, fig, axs, len(maps), nr, nc, path,
+                            title + " (solid: target conflicts counted, dashed: not)")
 
 
 def llcall_vs_ct(rows, path, title):
