@@ -1,9 +1,10 @@
 // The core speed benchmark: a fixed list of instances (the reference table's), EECBS and
 // W-EECBS (WF, r = 5, w_h = 8) at w_so = 2, printing runtime, CT and low-level counts and
 // low-level expansions per second. Usage:
-//   weecbs-core-bench [--data DIR] [--time-limit S] [--quick] [--filter SUBSTR] [--trace-cost] [--plain]
+//   weecbs-core-bench [--data DIR] [--time-limit S] [--quick] [--filter SUBSTR] [--trace-cost] [--plain] [--rectangle sg|rm]
 // --plain also runs EECBS with every improvement off (no heuristic, no symmetry reasoning,
 // no prioritizing, no bypass) to show what they save.
+// --rectangle picks the rectangle reasoning variant of the EECBS and W-EECBS rows (default rm).
 // --trace-cost also runs each instance with a full trace (all pops) to /dev/null-like temp
 // files and reports the slowdown.
 #include <cstdio>
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   std::string data = WEECBS_BENCH_DIR, filter;
   double limit = 60;
   bool quick = false, trace_cost = false, plain = false;
+  RectangleKind rect = RectangleKind::RM;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--data" && i + 1 < argc) data = argv[++i];
@@ -36,8 +38,9 @@ int main(int argc, char** argv) {
     else if (a == "--quick") quick = true;
     else if (a == "--trace-cost") trace_cost = true;
     else if (a == "--plain") plain = true;
+    else if (a == "--rectangle" && i + 1 < argc && parse_rectangle(argv[i + 1], rect)) ++i;
     else {
-      std::printf("usage: weecbs-core-bench [--data DIR] [--time-limit S] [--quick] [--filter SUBSTR] [--trace-cost] [--plain]\n");
+      std::printf("usage: weecbs-core-bench [--data DIR] [--time-limit S] [--quick] [--filter SUBSTR] [--trace-cost] [--plain] [--rectangle sg|rm]\n");
       return a == "--help" ? 0 : 2;
     }
   }
@@ -80,6 +83,7 @@ int main(int argc, char** argv) {
       o.policy.r = st.r;
       o.policy.w_h = st.wh;
       o.time_limit = limit;
+      o.rectangle_kind = rect;
       if (st.plain) {
         o.heuristic = HeuristicKind::Zero;
         o.prioritize = o.bypass = o.corridor_reasoning = o.rectangle_reasoning = false;

@@ -13,6 +13,9 @@ DEFAULTS = {
     "prioritize": True,
     "bypass": True,
     "target_reasoning": True,
+    "corridor_reasoning": True,
+    "rectangle": "rm",     # off, sg (start-goal) or rm (path stretches)
+    "heuristic": "wdg",
     "seed": 0,
     "time_limit": 60.0,
     "memory_limit_mb": 0,  # 0: no limit passed to the solver
@@ -23,6 +26,8 @@ CHOICES = {
     "high_level": ("cbs", "ecbs", "eecbs", "pp", "cbspp"),
     "low_level": ("focal", "wf", "wo"),
     "lb": ("naive", "improved"),
+    "rectangle": ("off", "sg", "rm"),
+    "heuristic": ("zero", "cg", "dg", "wdg"),
 }
 
 
@@ -85,6 +90,14 @@ def solver_args(p):
         a.append("--no-bypass")
     if not p["target_reasoning"]:
         a.append("--no-target")
+    if not p["corridor_reasoning"]:
+        a.append("--no-corridor")
+    if p["rectangle"] == "off":
+        a.append("--no-rectangle")
+    elif p["rectangle"] != "rm":
+        a += ["--rectangle", p["rectangle"]]
+    if p["heuristic"] != "wdg":
+        a += ["--heuristic", p["heuristic"]]
     if p["memory_limit_mb"]:
         a += ["--memory-limit", str(p["memory_limit_mb"])]
     if p["node_limit"]:

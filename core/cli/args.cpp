@@ -46,6 +46,8 @@ std::string usage() {
          "  --target-conflicts        count agents passing the goal after arrival in c (the paper's original code)\n"
          "  --no-prioritize --no-bypass --no-target --no-corridor --no-rectangle   switch improvements off\n"
          "  --heuristic zero|cg|dg|wdg   admissible high-level heuristic (default wdg)\n"
+         "  --rectangle sg|rm         rectangles from whole Manhattan paths (sg) or from the paths' Manhattan\n"
+         "                            stretches around the conflict (rm, default)\n"
          "  --seed N                  tie-breaking seed (default 0)\n"
          "  --node-limit N            stop after N generated CT nodes\n"
          "  --memory-limit MB         stop (status memory) above about MB of solver memory\n"
@@ -128,6 +130,9 @@ CliArgs parse_args(const std::vector<std::string>& argv) {
     } else if (flag == "--heuristic") {
       std::string v = val();
       if (!parse_heuristic(v, a.solver.heuristic)) throw UsageError("--heuristic must be zero, cg, dg or wdg, got '" + v + "'");
+    } else if (flag == "--rectangle") {
+      std::string v = val();
+      if (!parse_rectangle(v, a.solver.rectangle_kind)) throw UsageError("--rectangle must be sg or rm, got '" + v + "'");
     } else if (flag == "--target-conflicts") no_value(), a.solver.target_conflicts = true;
     else if (flag == "--no-prioritize") no_value(), a.solver.prioritize = false;
     else if (flag == "--no-bypass") no_value(), a.solver.bypass = false;

@@ -41,6 +41,14 @@ bool parse_heuristic(const std::string& s, HeuristicKind& out) {
   return false;
 }
 
+const char* to_string(RectangleKind k) { return k == RectangleKind::SG ? "sg" : "rm"; }
+
+bool parse_rectangle(const std::string& s, RectangleKind& out) {
+  for (RectangleKind k : {RectangleKind::SG, RectangleKind::RM})
+    if (s == to_string(k)) return out = k, true;
+  return false;
+}
+
 const char* to_string(Queue q) {
   switch (q) {
     case Queue::None: return "none";

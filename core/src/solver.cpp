@@ -51,6 +51,7 @@ void Solver::begin() {
   pair_cache_.clear();
   corridor_mark_.assign(static_cast<size_t>(g.cells()), 0);
   corridor_stamp_ = 0;
+  start_dist_.init(g.cells(), k, size_t{16} << 20);
   cur_path_.assign(k, PathRef{});
   cur_lb_.assign(k, 0);
   chain_.clear();
@@ -104,7 +105,7 @@ void Solver::progress_tick() {
 
 size_t Solver::memory_bytes() const {
   size_t b = dist_.data.bytes() + store_.bytes() + table_.bytes() + ll_.bytes() + queues_.bytes();
-  b += nodes_.size() * sizeof(CTNode) + undo_.capacity() * sizeof(Undo) + mdd_cache_bytes_ + node_heap_bytes_;
+  b += nodes_.size() * sizeof(CTNode) + undo_.capacity() * sizeof(Undo) + mdd_cache_bytes_ + node_heap_bytes_ + start_dist_.bytes();
   b += pair_cache_.size() * 48 + pair_cache_.bucket_count() * sizeof(void*);
   return b;
 }
@@ -453,6 +454,17 @@ void Solver::classify(CTNode& n) {
     if (c.card != Cardinality::Unknown) continue;
     const bool r1 = raises(c, c.a1), r2 = raises(c, c.a2);
     c.card = r1 && r2 ? Cardinality::Cardinal : (r1 || r2) ? Cardinality::Semi : Cardinality::Non;
+    // A vertex conflict of two shortest paths that is also a rectangle conflict is split as
+    // one, ranked by the rectangle's cardinality when that is no worse (the reference's RM).
+    if (opt_.rectangle_reasoning && c.type == ConflictType::Vertex && cur_path_[c.a1].cost() == cur_lb_[c.a1] &&
+        cur_path_[c.a2].cost() == cur_lb_[c.a2]) {
+      Rect r;
+      Conflict found;
+      if (find_rectangle(c, r, rect_scratch_, found)) {
+        const Cardinality rc = rectangle_cardinality(n.id, c, r);
+        if (static_cast<int>(rc) <= static_cast<int>(c.card)) c.type = ConflictType::Rectangle, c.card = rc;
+      }
+    }
   }
 }
 
@@ -579,10 +591,11 @@ void Solver::expand(int id, Queue q) {
     if (corridor_split(id, n.split, corridor, cs)) n.split = corridor, split = cs;
     if (stats_.status != Status::Running) return;
   }
-  if (opt_.rectangle_reasoning && n.split.type == ConflictType::Vertex) {
+  if (opt_.rectangle_reasoning && (n.split.type == ConflictType::Vertex || n.split.type == ConflictType::Rectangle)) {
     Conflict rect;
     Split rs;
     if (rectangle_split(id, n.split, rect, rs)) n.split = rect, split = rs;
+    else if (n.split.type == ConflictType::Rectangle) n.split.type = ConflictType::Vertex, split = split_conflict(n.split);
   }
   n.status = NodeStatus::Expanded;
   n.chosen_from = q;

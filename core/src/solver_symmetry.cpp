@@ -108,82 +108,207 @@ bool Solver::corridor_split(int node, const Conflict& c, Conflict& out, Split& s
 
 
 // ---------------------------------------------------------------------------------------
-// Rectangle reasoning (the start-goal variant of Li et al., "Symmetry-Breaking Constraints
-// for Grid-Based MAPF", AAAI 2019). Both agents' paths are Manhattan-optimal from their
-// starts and they meet on time at the conflict. Mirror the grid so both move towards +x and
-// +y; then on-time means "at cell x at time |s_i - x|", and the difference of the two
-// agents' on-time clocks is the same constant on the whole quadrant, zero since they meet
-// at the conflict. Let R = [max s.x, min g.x] x [max s.y, min g.y]. The horizontal agent H
-// (its start and goal rows bound R) must cross R from its left to its right edge, the
-// vertical agent V from top to bottom, and two such grid paths share a cell — on time that
-// is a collision. So in every solution H is late at the barrier column x = R.x_max
-// (rows of R) or V is late at the barrier row y = R.y_max (columns of R):
-//   branch 1: H may not be at (R.x_max, y) at time |s_H - (R.x_max, y)|, y in R
-//   branch 2: V may not be at (x, R.y_max) at time |s_V - (x, R.y_max)|, x in R
-// Being on time there is only possible along a Manhattan-optimal path from the start,
-// which is what the crossing argument needs, so the split loses no solution.
-bool Solver::rectangle_split(int, const Conflict& c, Conflict& out, Split& split) {
-  if (c.type != ConflictType::Vertex) return false;
+// Rectangle reasoning (Li et al., "Symmetry-Breaking Constraints for Grid-Based MAPF",
+// AAAI 2019, and its generalisation with entry points inside the paths, RM).
+//
+// Mirror the grid so both agents' paths move towards +x and +y around the conflict (v, t)
+// and call Q(w) = t + (w.x - v.x) + (w.y - v.y) the clock: each step of such a "Manhattan
+// stretch" of a path advances x + y by one, so both paths are at Q(w) when at w on their
+// stretches ("on time"). Take a rectangle R whose rows are spanned by the stretch of H (the
+// horizontal agent) and whose columns by the stretch of V, and the barriers: H's on-time
+// cells of R's last column, V's of R's last row. The split
+//   branch 1: H may not be at (R.x_max, y) at Q, y in R's rows
+//   branch 2: V may not be at (x, R.y_max) at Q, x in R's columns
+// loses no solution if, for every path of H (any cost), being on time at a barrier cell
+// means crossing R on time from R's left edge, and for V from its top edge: two such grid
+// paths (one left to right, one top to bottom) share a cell, at the same timestep Q there,
+// which is a collision. Walk H's path back from the barrier: at time Q(w) - 1 it was at w
+// or at a neighbour u. With E_H the earliest time H can be at a cell:
+//   - not at w, and if u is in R, u is w's left or upper neighbour, on time, if
+//     E_H >= Q on R;
+//   - not above R's top row right of its first column if E_H(u) > Q(u) there;
+//   - not right of or below R (there Q(u) = Q(w) + 1) if E_H(u) >= Q(u) - 1;
+// so it leaves R only through the left edge, or starts on it (a start inside R at time 0).
+// V alike with the column left of R. E is the BFS distance from the agent's start (a lower
+// bound for every path), checked against the clock cell by cell, so no rectangle is used
+// that the argument does not cover; the paths' stretches only propose candidates.
+// The start-goal variant (SG) is the special case where both stretches are the whole
+// paths; there E >= Manhattan distance already proves the conditions.
+namespace {
+constexpr int kMaxStretch = 128;  // steps on each side of the conflict (bounds the search for R)
+constexpr int kMaxChecks = 8;     // candidate rectangles checked, largest first
+}  // namespace
+
+bool Solver::find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& out) {
+  using P = XY;
   const Grid& G = inst_.grid;
-  struct P {
-    int x, y;
-  };
-  auto at = [&](int cell) { return P{G.col(cell), G.row(cell)}; };
-  auto manhattan = [](P a, P b) { return std::abs(a.x - b.x) + std::abs(a.y - b.y); };
+  const bool rm = opt_.rectangle_kind == RectangleKind::RM;
   const int agent[2] = {c.a1, c.a2};
-  P s[2], g[2];
-  for (int i = 0; i < 2; ++i) {
-    const PathRef p = cur_path_[agent[i]];
-    s[i] = at(p.cells[0]);
-    g[i] = at(p.cells[p.size - 1]);
-    if (p.cost() != manhattan(s[i], g[i]) || manhattan(s[i], at(c.cell1)) != c.t) return false;
-  }
-  auto direction = [](int a, int b) -> int {  // both agents must agree on the sign of each axis
-    if (a && b && a != b) return 0;
-    return a ? a : b ? b : 1;
+  const PathRef path[2] = {cur_path_[c.a1], cur_path_[c.a2]};
+  auto pos = [&](int i, int t) { return path[i].cells[std::min(t, path[i].size - 1)]; };
+
+  // The Manhattan stretches [from[i], to[i]] around t, grown one step at a time on both
+  // agents so that neither fixes the direction of an axis alone.
+  int dir[2] = {0, 0};  // sign of the x and y moves, 0 while unseen
+  auto fits = [&](int a, int b) {
+    const int mx = G.col(b) - G.col(a), my = G.row(b) - G.row(a);
+    if (!mx && !my) return false;  // a wait ends a stretch
+    int& d = mx ? dir[0] : dir[1];
+    const int sgn = mx ? mx : my;
+    if (d && d != sgn) return false;
+    d = sgn;
+    return true;
   };
-  auto sign = [](int v) { return (v > 0) - (v < 0); };
-  const int dx = direction(sign(g[0].x - s[0].x), sign(g[1].x - s[1].x));
-  const int dy = direction(sign(g[0].y - s[0].y), sign(g[1].y - s[1].y));
-  if (!dx || !dy) return false;
-  auto mirror = [&](P p) { return P{p.x * dx, p.y * dy}; };  // both move to +x, +y
-  P S[2] = {mirror(s[0]), mirror(s[1])}, Gm[2] = {mirror(g[0]), mirror(g[1])};
-  const P lo{std::max(S[0].x, S[1].x), std::max(S[0].y, S[1].y)};
-  const P hi{std::min(Gm[0].x, Gm[1].x), std::min(Gm[0].y, Gm[1].y)};
-  if (lo.x > hi.x || lo.y > hi.y || (lo.x == hi.x && lo.y == hi.y)) return false;
-  int h = -1;  // which agent crosses horizontally
-  for (int i = 0; i < 2 && h < 0; ++i) {
-    const int j = 1 - i;
-    if (S[i].y == lo.y && Gm[i].y == hi.y && S[j].x == lo.x && Gm[j].x == hi.x) h = i;
+  const int cap = rm ? kMaxStretch : 1 << 30;
+  int from[2] = {c.t, c.t}, to[2] = {c.t, c.t};
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (int i = 0; i < 2; ++i) {
+      if (from[i] > 0 && c.t - from[i] < cap && fits(pos(i, from[i] - 1), pos(i, from[i]))) --from[i], grew = true;
+      if (to[i] < path[i].size - 1 && to[i] - c.t < cap && fits(pos(i, to[i]), pos(i, to[i] + 1))) ++to[i], grew = true;
+    }
   }
-  if (h < 0) return false;
-  const int v = 1 - h;
-  auto cell_of = [&](P m) { return G.cell(m.y * dy, m.x * dx); };  // back from mirrored coordinates
-  split.branch[0].clear();
-  split.branch[1].clear();
-  for (int y = lo.y; y <= hi.y; ++y) {
-    const P b{hi.x, y};
-    const int cell = cell_of(b);
-    if (G.free[cell]) split.branch[0].push_back(Constraint::vertex(agent[h], cell, manhattan(S[h], b)));
+  if (!rm)
+    for (int i = 0; i < 2; ++i)
+      if (from[i] != 0 || to[i] != path[i].size - 1) return false;  // SG: whole paths only
+  const int dx = dir[0] ? dir[0] : 1, dy = dir[1] ? dir[1] : 1;
+  auto mirror = [&](int cell) { return P{G.col(cell) * dx, G.row(cell) * dy}; };
+  auto cell_of = [&](P m) { return G.in_bounds(m.y * dy, m.x * dx) ? G.cell(m.y * dy, m.x * dx) : -1; };
+  const P v = mirror(c.cell1);
+  auto clock = [&](P m) { return c.t + (m.x - v.x) + (m.y - v.y); };
+  auto at = [&](int i, int t) { return mirror(pos(i, t)); };
+
+  // Candidates: R's top-left corner from an entry pair (H's entry sets the first row, V's
+  // the first column), its bottom-right from an exit pair. Along a stretch x and y only
+  // grow, so each entry of H has one best entry of V (found with a moving pointer).
+  std::vector<RectCand>& cands = rect_cands_;
+  cands.clear();
+  rect_entries_.clear();
+  rect_exits_.clear();
+  for (int h = 0; h < 2; ++h) {
+    const int V = 1 - h;
+    const size_t e0 = rect_entries_.size(), x0 = rect_exits_.size();
+    const int last_entry = rm ? c.t : from[h];
+    for (int tau = from[h], sigma = from[V]; tau <= last_entry; ++tau) {
+      const P sh = at(h, tau);
+      while (rm && sigma < c.t && at(V, sigma).x < sh.x) ++sigma;
+      const P sv = at(V, sigma);
+      if (sv.x >= sh.x && sv.y <= sh.y) rect_entries_.push_back({{sv.x, sh.y}, tau, sigma});
+    }
+    const int first_exit = rm ? c.t : to[h];
+    for (int tau = to[h], sigma = to[V]; tau >= first_exit; --tau) {
+      const P gh = at(h, tau);
+      while (rm && sigma > c.t && at(V, sigma).x > gh.x) --sigma;
+      const P gv = at(V, sigma);
+      if (gv.x <= gh.x && gv.y >= gh.y) rect_exits_.push_back({{gv.x, gh.y}, tau, sigma});
+    }
+    for (size_t e = e0; e < rect_entries_.size(); ++e)
+      for (size_t x = x0; x < rect_exits_.size(); ++x) {
+        const P lo = rect_entries_[e].p, hi = rect_exits_[x].p;
+        if (lo.x != hi.x || lo.y != hi.y)
+          cands.push_back({h, static_cast<int>(e), static_cast<int>(x), lo, hi, static_cast<int64_t>(hi.x - lo.x + 1) * (hi.y - lo.y + 1)});
+      }
   }
-  for (int x = lo.x; x <= hi.x; ++x) {
-    const P b{x, hi.y};
-    const int cell = cell_of(b);
-    if (G.free[cell]) split.branch[1].push_back(Constraint::vertex(agent[v], cell, manhattan(S[v], b)));
-  }
+  if (cands.empty()) return false;
+  const size_t n = std::min<size_t>(kMaxChecks, cands.size());
+  std::partial_sort(cands.begin(), cands.begin() + static_cast<std::ptrdiff_t>(n), cands.end(), [](const RectCand& a, const RectCand& b) {
+    if (a.area != b.area) return a.area > b.area;
+    if (a.h != b.h) return a.h < b.h;  // a total order, so runs are deterministic
+    return a.entry != b.entry ? a.entry < b.entry : a.exit < b.exit;
+  });
+
+  // Can agent i be at m before Q(m) + extra? Manhattan distance from the start first, the
+  // BFS table only when that is not enough.
+  auto early = [&](int i, P m, int extra, const uint16_t*& dist) {
+    const int need = clock(m) + extra;
+    const P s = mirror(inst_.starts[agent[i]]);
+    if (std::abs(m.x - s.x) + std::abs(m.y - s.y) >= need) return false;
+    const int cell = cell_of(m);
+    if (cell < 0 || !G.free[cell]) return false;
+    if (!dist) dist = start_dist_.get(agent[i], inst_.starts[agent[i]], *bfs_);
+    return dist[cell] != DistanceTables::kUnreachable && dist[cell] < need;
+  };
+  auto valid = [&](const RectCand& k) {
+    const uint16_t* dist[2] = {nullptr, nullptr};
+    for (int y = k.lo.y; y <= k.hi.y; ++y)
+      for (int x = k.lo.x; x <= k.hi.x; ++x)
+        if (early(0, {x, y}, 0, dist[0]) || early(1, {x, y}, 0, dist[1])) return false;
+    const int h = k.h, V = 1 - h;
+    for (int x = k.lo.x + 1; x <= k.hi.x; ++x)  // H must not enter through the top edge
+      if (early(h, {x, k.lo.y - 1}, 1, dist[h])) return false;
+    for (int y = k.lo.y + 1; y <= k.hi.y; ++y)  // nor V through the left edge
+      if (early(V, {k.lo.x - 1, y}, 1, dist[V])) return false;
+    for (int i = 0; i < 2; ++i) {  // nor either agent step in on time from the right or from below
+      for (int y = k.lo.y; y <= k.hi.y; ++y)
+        if (early(i, {k.hi.x + 1, y}, -1, dist[i])) return false;
+      for (int x = k.lo.x; x <= k.hi.x; ++x)
+        if (early(i, {x, k.hi.y + 1}, -1, dist[i])) return false;
+    }
+    for (int i = 0; i < 2; ++i) {  // a start inside R, on time, must be on the entry edge
+      const P s = mirror(inst_.starts[agent[i]]);
+      const bool inside = s.x >= k.lo.x && s.x <= k.hi.x && s.y >= k.lo.y && s.y <= k.hi.y;
+      if (inside && clock(s) == 0 && (i == h ? s.x != k.lo.x : s.y != k.lo.y)) return false;
+    }
+    return true;
+  };
   auto cuts = [&](const std::vector<Constraint>& branch, int a) {
-    for (const Constraint& k : branch)
-      if (violates(k, a)) return true;
+    for (const Constraint& x : branch)
+      if (violates(x, a)) return true;
     return false;
   };
-  if (!cuts(split.branch[0], agent[h]) || !cuts(split.branch[1], agent[v])) return false;
-  out = c;
-  out.type = ConflictType::Rectangle;
-  out.a1 = agent[h];
-  out.a2 = agent[v];
-  out.cell1 = cell_of(lo);
-  out.cell2 = cell_of(hi);
-  return true;
+  for (size_t i = 0; i < n; ++i) {
+    const RectCand& k = cands[i];
+    if (!valid(k)) continue;
+    const int H = agent[k.h], V = agent[1 - k.h];
+    split.branch[0].clear();
+    split.branch[1].clear();
+    for (int y = k.lo.y; y <= k.hi.y; ++y) {
+      const P b{k.hi.x, y};
+      const int cell = cell_of(b);
+      if (cell >= 0 && G.free[cell] && clock(b) >= 0) split.branch[0].push_back(Constraint::vertex(H, cell, clock(b)));
+    }
+    for (int x = k.lo.x; x <= k.hi.x; ++x) {
+      const P b{x, k.hi.y};
+      const int cell = cell_of(b);
+      if (cell >= 0 && G.free[cell] && clock(b) >= 0) split.branch[1].push_back(Constraint::vertex(V, cell, clock(b)));
+    }
+    // Both branches must cut the current paths, or a child would repeat its parent.
+    if (!cuts(split.branch[0], H) || !cuts(split.branch[1], V)) continue;
+    r.h = k.h;
+    const RectCorner &en = rect_entries_[k.entry], &ex = rect_exits_[k.exit];
+    r.t_in[k.h] = en.t_h, r.t_in[1 - k.h] = en.t_v;
+    r.t_out[k.h] = ex.t_h, r.t_out[1 - k.h] = ex.t_v;
+    out = c;
+    out.type = ConflictType::Rectangle;
+    out.a1 = H;
+    out.a2 = V;
+    out.cell1 = cell_of(k.lo);
+    out.cell2 = cell_of(k.hi);
+    return true;
+  }
+  return false;
+}
+
+bool Solver::rectangle_split(int, const Conflict& c, Conflict& out, Split& split) {
+  if (c.type != ConflictType::Vertex && c.type != ConflictType::Rectangle) return false;
+  Rect r;
+  return find_rectangle(c, r, split, out);
+}
+
+// Like the reference's RM: a barrier raises an agent's cost when all its shortest paths
+// (cost == LB) pass its entry and exit corners at the stretch's times (MDD singletons),
+// since between them every such path is an on-time staircase through R's far edge.
+Cardinality Solver::rectangle_cardinality(int node, const Conflict& c, const Rect& r) {
+  int raised = 0;
+  const int agent[2] = {c.a1, c.a2};
+  for (int i = 0; i < 2; ++i) {
+    const PathRef p = cur_path_[agent[i]];
+    if (p.cost() != cur_lb_[agent[i]]) continue;
+    const std::vector<int32_t>* s = mdd_singletons(agent[i], node);
+    if (!s || r.t_out[i] > p.cost()) continue;
+    raised += (*s)[r.t_in[i]] == p.cells[r.t_in[i]] && (*s)[r.t_out[i]] == p.cells[r.t_out[i]];
+  }
+  return raised == 2 ? Cardinality::Cardinal : raised == 1 ? Cardinality::Semi : Cardinality::Non;
 }
 
 }  // namespace weecbs

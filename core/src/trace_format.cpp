@@ -46,7 +46,8 @@ json params_json(const SolverOptions& o, const TraceOptions& t) {
   return json{{"high_level", to_string(o.high_level)}, {"low_level", to_string(o.policy.kind)}, {"w_so", o.policy.w_so},
               {"r", real(o.policy.r)}, {"w_h", o.policy.w_h}, {"lb", to_string(o.policy.lb)}, {"target_conflicts", o.target_conflicts},
               {"prioritize", o.prioritize}, {"bypass", o.bypass}, {"target_reasoning", o.target_reasoning},
-              {"corridor_reasoning", o.corridor_reasoning}, {"rectangle_reasoning", o.rectangle_reasoning}, {"heuristic", to_string(o.heuristic)},
+              {"corridor_reasoning", o.corridor_reasoning}, {"rectangle_reasoning", o.rectangle_reasoning},
+              {"rectangle_kind", to_string(o.rectangle_kind)}, {"heuristic", to_string(o.heuristic)},
               {"seed", o.seed}, {"time_limit", o.time_limit}, {"node_limit", o.node_limit}, {"memory_limit_mb", o.memory_limit_mb},
               {"trace_pops", t.max_pops_per_search}, {"trace_max_events", t.max_events}};
 }

@@ -346,6 +346,8 @@ class Reader : public nlohmann::json_sax<json> {
     o.target_reasoning = get<bool>(p, "target_reasoning", "params");
     o.corridor_reasoning = opt(p, "corridor_reasoning", false, "params");
     o.rectangle_reasoning = opt(p, "rectangle_reasoning", false, "params");
+    const std::string rect = opt(p, "rectangle_kind", std::string("sg"), "params");  // older traces: sg
+    if (!parse_rectangle(rect, o.rectangle_kind)) fail(file_, "params", "unknown rectangle_kind '" + rect + "'");
     o.seed = get<uint64_t>(p, "seed", "params");
     o.time_limit = get_real(p, "time_limit", "params");
     d_.params.heuristic = opt(p, "heuristic", std::string("zero"), "params");

@@ -142,6 +142,8 @@ class ShippedSweeps(unittest.TestCase):
             by_paper = {}
             for f in glob.glob(os.path.join(H.REPO, "bench", "sweeps", folder, "*.toml")):
                 sw = S.load(f, None, check_files=False)
+                if not sw.paper:  # our own sweeps (e.g. rectangle reasoning) reproduce no table
+                    continue
                 by_paper.setdefault(sw.paper, set()).update(c.setting.params["target_conflicts"] for c in sw.chains)
             self.assertEqual(set(by_paper), {"table1", "table2", "table3", "table4", "cbspp"}, folder)
             for paper, seen in by_paper.items():

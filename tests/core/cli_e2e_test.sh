@@ -83,6 +83,8 @@ bad "--wh must be >= 1, got -2" -m "$M" -a "$S" -k 3 --wh -2
 bad "1 <= w_h <= w_so" -m "$M" -a "$S" -k 3 --low-level wo -w 2 --wh 3
 bad "--wh must be >= 1, got 0.5" -m "$M" -a "$S" -k 3 --low-level wo -w 2 --wh 0.5
 bad "--r must be >= 0 (or inf), got -1" -m "$M" -a "$S" -k 3 --low-level wf --r -1
+bad "--rectangle must be sg or rm, got 'rs'" -m "$M" -a "$S" -k 3 --rectangle rs
+bad "--heuristic must be zero, cg, dg or wdg, got 'h'" -m "$M" -a "$S" -k 3 --heuristic h
 bad "--r needs a number or 'inf', got 'nan'" -m "$M" -a "$S" -k 3 --low-level wf --r nan
 bad "-t must be a positive number of seconds" -m "$M" -a "$S" -k 3 -t -1
 bad "--memory-limit must be >= 1 (MB)" -m "$M" -a "$S" -k 3 --memory-limit 0

@@ -143,6 +143,99 @@ TEST_CASE("rectangle reasoning: one split instead of many, same optimum", "[rect
   REQUIRE(a.hl_expanded * 10 < b.hl_expanded);
 }
 
+TEST_CASE("rectangle reasoning RM: a rectangle inside detouring paths, where SG cannot apply", "[rectangle]") {
+  // Both agents first step away from their goals around a wall (so their paths are not
+  // Manhattan-optimal from the start, ruling out SG), then cross the open 14x13 room.
+  std::vector<std::string> rows(15, std::string(15, '.'));
+  for (int r = 4; r < 15; ++r) rows[r][1] = '@';
+  for (int c = 4; c < 15; ++c) rows[1][c] = '@';
+  Instance inst = make(rows, {{5, 0}, {0, 5}}, {{10, 14}, {14, 10}});
+  SolverOptions rm = cbs(HeuristicKind::Zero), sg = rm, off = rm;
+  sg.rectangle_kind = RectangleKind::SG;
+  off.rectangle_reasoning = false;
+  off.node_limit = sg.node_limit = 5000;  // without the rectangle CBS enumerates ~50k symmetric nodes
+  Stats a = solve_checked(inst, rm);
+  Stats b = solve_checked(inst, sg, false), c = solve_checked(inst, off, false);
+  REQUIRE(a.cost == 47);  // the two detours (2 each) plus the Manhattan distances 15 + 15 + 2 * ... checked below
+  REQUIRE(a.cost == testing::brute_force_soc(inst));
+  REQUIRE(a.rectangle_splits >= 1);
+  REQUIRE(a.hl_expanded <= 3);
+  REQUIRE(b.rectangle_splits == 0);  // SG finds nothing: the paths are not Manhattan from the start
+  REQUIRE(b.status == Status::NodeLimit);
+  REQUIRE(c.status == Status::NodeLimit);
+}
+
+TEST_CASE("rectangle reasoning RM keeps CBS optimal on random grids with obstacles", "[rectangle]") {
+  // RM's soundness rests on the earliest-arrival checks; any gap in them shows up here as a
+  // cost above the brute-force optimum (without the check for cells right of and below the
+  // rectangle, or the one for the row above it, some of these instances fail). Only
+  // instances where RM split on a rectangle say anything about it, so only those pay for
+  // the brute-force search.
+  std::mt19937 rng(777);
+  int tried = 0, fired_rm = 0, fired_sg = 0;
+  for (int trial = 0; trial < 20000 && fired_rm < 150; ++trial) {
+    const int w = 5 + trial % 3, h = 6 + (trial / 3) % 2;
+    std::vector<std::string> rows(h, std::string(w, '.'));
+    for (auto& r : rows)
+      for (auto& ch : r) ch = rng() % 8 == 0 ? '@' : '.';
+    Grid g = grid_from_rows(rows);
+    std::vector<int> free_cells;
+    for (int x = 0; x < g.cells(); ++x)
+      if (g.free[x]) free_cells.push_back(x);
+    const int k = trial % 15 == 0 ? 3 : 2;  // three agents only on the 5-wide grids (the brute force is the cost)
+    if (static_cast<int>(free_cells.size()) < 2 * k) continue;
+    std::shuffle(free_cells.begin(), free_cells.end(), rng);
+    Instance inst;
+    inst.grid = g;
+    if (trial % 3 == 0) {  // anywhere
+      for (int a = 0; a < k; ++a) inst.starts.push_back(free_cells[a]), inst.goals.push_back(free_cells[k + a]);
+    } else {  // crossing: from the left to the right border and from the top to the bottom border
+      for (int a = 0; a < k; ++a) {
+        const bool vertical = a % 2;
+        const int i = static_cast<int>(rng() % (vertical ? w : h)), j = static_cast<int>(rng() % (vertical ? w : h));
+        inst.starts.push_back(vertical ? g.cell(0, i) : g.cell(i, 0));
+        inst.goals.push_back(vertical ? g.cell(h - 1, j) : g.cell(j, w - 1));
+      }
+    }
+    try {
+      check_instance(inst);
+    } catch (...) {
+      continue;
+    }
+    INFO("trial " << trial);
+    SolverOptions o = cbs(trial % 2 ? HeuristicKind::WDG : HeuristicKind::Zero);
+    o.node_limit = 5000;
+    Stats rm = solve_checked(inst, o, false);
+    ++tried;
+    if (rm.rectangle_splits == 0) continue;
+    if (rm.status != Status::Solved) {  // a lost solution, or just too hard for the node limit?
+      SolverOptions off = o;
+      off.rectangle_reasoning = false;
+      REQUIRE(solve_checked(inst, off, false).status != Status::Solved);
+      continue;
+    }
+    ++fired_rm;
+    const int64_t opt = testing::brute_force_soc(inst);
+    REQUIRE(rm.cost == opt);
+    o.rectangle_kind = RectangleKind::SG;
+    Stats sg = solve_checked(inst, o);
+    REQUIRE(sg.cost == opt);
+    fired_sg += sg.rectangle_splits > 0;
+  }
+  INFO(tried << " tried; rectangles on " << fired_rm << " (RM), SG on " << fired_sg << " of them");
+  REQUIRE(fired_rm >= 150);
+  REQUIRE(fired_sg < fired_rm);  // RM finds rectangles SG cannot
+}
+
+TEST_CASE("rectangle reasoning RM: a rectangle one agent could enter ahead of the clock is refused", "[rectangle]") {
+  // Found by a long run of the random test above without the "no cell of R ahead of the
+  // clock" check: CBS then returned cost 15.
+  Instance inst = make({".......", "....@@.", "......@", "@.....@", "@.@....", ".....@."}, {{5, 0}, {0, 3}}, {{5, 6}, {5, 4}});
+  Stats st = solve_checked(inst, cbs(HeuristicKind::Zero));
+  REQUIRE(st.cost == 14);
+  REQUIRE(st.cost == testing::brute_force_soc(inst));
+}
+
 TEST_CASE("rectangle and corridor reasoning keep CBS optimal on random open grids", "[rectangle][corridor]") {
   std::mt19937 rng(4242);
   int compared = 0, fired = 0;

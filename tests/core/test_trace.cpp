@@ -92,11 +92,14 @@ TEST_CASE("trace: round trip matches stats and solution on several instances", "
     o.policy.w_so = c.w;
     o.policy.r = c.r;
     o.policy.w_h = c.wh;
+    o.rectangle_kind = i % 2 ? RectangleKind::SG : RectangleKind::RM;
     Traced t = run_traced(inst, o, "rt" + std::to_string(i++) + ".json");
     INFO(c.map << " " << to_string(c.hl) << " " << to_string(c.ll));
     REQUIRE(t.stats.status == Status::Solved);
     for (const TraceData* d : {&t.file, &t.live}) {
       REQUIRE(d->finished);
+      REQUIRE(d->params.solver.rectangle_kind == o.rectangle_kind);
+      REQUIRE(d->params.solver.heuristic == o.heuristic);
       REQUIRE(!d->truncation.any());
       REQUIRE(static_cast<int64_t>(d->expansions.size()) == t.stats.hl_expanded);
       REQUIRE(d->total_pops_recorded() == t.stats.ll_expanded);

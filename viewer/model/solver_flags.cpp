@@ -58,6 +58,8 @@ std::string flags_text(const SolverOptions& o) {
   if (!o.bypass) s += " --no-bypass";
   if (!o.target_reasoning) s += " --no-target";
   if (!o.corridor_reasoning) s += " --no-corridor";
+  if (!o.rectangle_reasoning) s += " --no-rectangle";
+  else if (o.rectangle_kind != RectangleKind::RM) s += std::string(" --rectangle ") + to_string(o.rectangle_kind);
   if (o.heuristic != HeuristicKind::WDG) s += std::string(" --heuristic ") + to_string(o.heuristic);
   if (o.seed) s += " --seed " + std::to_string(o.seed);
   std::snprintf(buf, sizeof buf, " -t %g", o.time_limit);

@@ -51,6 +51,12 @@ void draw_solver_options(SolverOptions& o) {
   ImGui::Checkbox("target", &o.target_reasoning);
   ImGui::SameLine();
   ImGui::Checkbox("corridor", &o.corridor_reasoning);
+  int rect = o.rectangle_reasoning ? 1 + static_cast<int>(o.rectangle_kind) : 0;
+  if (ImGui::Combo("rectangle", &rect, "off\0start-goal (SG)\0path stretches (RM)\0")) {
+    o.rectangle_reasoning = rect > 0;
+    if (rect > 0) o.rectangle_kind = static_cast<RectangleKind>(rect - 1);
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("barrier constraints for two agents crossing a rectangle on time");
   int h = static_cast<int>(o.heuristic);
   if (ImGui::Combo("CT heuristic h", &h, "zero\0CG (cardinal conflict graph)\0DG (dependency graph)\0WDG (weighted DG)\0")) o.heuristic = static_cast<HeuristicKind>(h);
   double t = o.time_limit;

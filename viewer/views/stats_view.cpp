@@ -68,6 +68,7 @@ void draw_stats(Run& run) {
     row("target conflicts in c", "%s", o.target_conflicts ? "yes" : "no");
     row("prioritize / bypass", "%s / %s", o.prioritize ? "on" : "off", o.bypass ? "on" : "off");
     row("target / corridor reasoning", "%s / %s", o.target_reasoning ? "on" : "off", o.corridor_reasoning ? "on" : "off");
+    row("rectangle reasoning", "%s", o.rectangle_reasoning ? to_string(o.rectangle_kind) : "off");
     row("CT heuristic h", "%s", to_string(o.heuristic));
     row("time limit", "%g s", o.time_limit);
     if (o.node_limit >= 0) row("node limit", "%lld", ll(o.node_limit));

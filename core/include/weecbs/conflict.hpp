@@ -12,8 +12,8 @@ enum class ConflictType : uint8_t {
   Vertex,     // a1 and a2 at cell1 at time t
   Edge,       // a1 moves cell1 -> cell2 arriving at t, a2 moves cell2 -> cell1
   Target,     // a1 rests at its goal cell1 (arrived at or before t), a2 is at cell1 at time t
-  Corridor,   // reserved for corridor reasoning
-  Rectangle,  // reserved for rectangle reasoning
+  Corridor,   // from corridor reasoning: cell1, cell2 the corridor's endpoints
+  Rectangle,  // from rectangle reasoning: cell1, cell2 the corners once split (docs/solver.md)
 };
 // Cardinality via MDDs: cardinal = both children cost more, semi = one, non = neither.
 enum class Cardinality : uint8_t { Cardinal, Semi, Non, Unknown };

@@ -11,11 +11,16 @@ namespace weecbs {
 enum class HighLevel : uint8_t { CBS, ECBS, EECBS, PP };
 // Admissible high-level heuristic: none, cardinal conflict graph, dependency graph, weighted DG.
 enum class HeuristicKind : uint8_t { Zero, CG, DG, WDG };
+// Rectangle reasoning: SG needs both paths Manhattan-optimal from start to goal; RM takes
+// the rectangle from the Manhattan stretches of the paths around the conflict.
+enum class RectangleKind : uint8_t { SG, RM };
 
 const char* to_string(HighLevel h);
 bool parse_high_level(const std::string& s, HighLevel& out);
 const char* to_string(HeuristicKind h);
 bool parse_heuristic(const std::string& s, HeuristicKind& out);
+const char* to_string(RectangleKind k);
+bool parse_rectangle(const std::string& s, RectangleKind& out);
 
 struct SolverOptions {
   HighLevel high_level = HighLevel::EECBS;
@@ -26,6 +31,7 @@ struct SolverOptions {
   bool target_reasoning = true;   // length constraints for agents resting at their goals
   bool corridor_reasoning = true; // range constraints for agents crossing a corridor
   bool rectangle_reasoning = true;// barrier constraints for agents crossing a rectangle
+  RectangleKind rectangle_kind = RectangleKind::RM;
   HeuristicKind heuristic = HeuristicKind::WDG;
   uint64_t seed = 0;
   double time_limit = 60;         // seconds, including preprocessing

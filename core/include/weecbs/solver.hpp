@@ -20,6 +20,7 @@
 #include "weecbs/observer.hpp"
 #include "weecbs/options.hpp"
 #include "weecbs/path_table.hpp"
+#include "weecbs/start_distances.hpp"
 #include "weecbs/stats.hpp"
 #include "weecbs/ct_queues.hpp"
 
@@ -91,7 +92,17 @@ class Solver {
   bool compute_h(CTNode& n);                  // false: the node has no solution
   int pair_lower_bound(int a, int b, int node);  // -1: the pair has no joint solution
   bool corridor_split(int node, const Conflict& c, Conflict& out, Split& split);
+  struct XY {  // mirrored grid coordinates in rectangle reasoning
+    int x, y;
+  };
+  struct Rect {  // a rectangle found for a vertex conflict
+    int h = 0;              // which of the conflict's agents (0: a1, 1: a2) crosses horizontally
+    int t_in[2], t_out[2];  // per agent: when its stretch is at R's entry and exit corners
+  };
+  // The rectangle for vertex conflict c (its barrier constraints in split), if one is sound.
+  bool find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& out);
   bool rectangle_split(int node, const Conflict& c, Conflict& out, Split& split);
+  Cardinality rectangle_cardinality(int node, const Conflict& c, const Rect& r);
   int earliest_arrival(int agent, int node, int target, bool avoid_corridor);
   void push(int id);
   void finish_node_stats(CTNode& n);
@@ -144,6 +155,20 @@ class Solver {
   std::vector<uint32_t> corridor_mark_;
   uint32_t corridor_stamp_ = 0;
   std::vector<uint16_t> reach_h_;  // BFS distances to a corridor endpoint
+  struct RectCand {
+    int h;  // which of the conflict's agents crosses horizontally
+    int entry, exit;  // indices into rect_entries_ / rect_exits_ of that h
+    XY lo, hi;
+    int64_t area;
+  };
+  struct RectCorner {
+    XY p;
+    int t_h, t_v;  // stretch times of the two agents that make this corner
+  };
+  std::vector<RectCorner> rect_entries_, rect_exits_;
+  Split rect_scratch_;  // classification only needs to know whether a rectangle exists
+  std::vector<RectCand> rect_cands_;
+  StartDistances start_dist_;  // earliest arrivals that prove a rectangle sound
   std::unique_ptr<GridBfs> bfs_, bfs2_;  // two for the threaded preprocessing
   int search_id_ = 0;
 
