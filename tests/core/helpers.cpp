@@ -39,6 +39,17 @@ std::string write_temp(const std::string& name, const std::string& content) {
   return p;
 }
 
+SolverOptions options(HighLevel hl, LowLevelKind ll, double w_so, double r, double w_h, double time_limit) {
+  SolverOptions o;
+  o.high_level = hl;
+  o.policy.kind = ll;
+  o.policy.w_so = w_so;
+  o.policy.r = r;
+  o.policy.w_h = w_h;
+  o.time_limit = time_limit;
+  return o;
+}
+
 Instance make(const std::vector<std::string>& rows, const std::vector<std::pair<int, int>>& s, const std::vector<std::pair<int, int>>& g) {
   Instance inst;
   inst.grid = grid_from_rows(rows);

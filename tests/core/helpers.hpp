@@ -1,6 +1,7 @@
 #pragma once
 // Shared test helpers: temp files, the benchmark folder, an independent brute-force
 // optimal solver for tiny instances, and solution checks through the validator.
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -24,6 +25,10 @@ weecbs::Instance make(const std::vector<std::string>& rows, const std::vector<st
 // Optimal sum of costs (agents park at goals; cost = last arrival) by Dijkstra over joint
 // states. Only for tiny instances (a few agents, small grids). -1 if unsolvable.
 int64_t brute_force_soc(const weecbs::Instance& inst, int max_states = 3000000);
+
+// Options for a high level, low-level policy, w_so, r and w_h (the rest the solver's defaults).
+weecbs::SolverOptions options(weecbs::HighLevel hl, weecbs::LowLevelKind ll, double w_so, double r = INFINITY, double w_h = 1,
+                              double time_limit = 30);
 
 std::vector<std::vector<int>> to_vectors(const std::vector<weecbs::PathRef>& paths);
 // Solves and checks: validator passes, cost bookkeeping, LB <= cost <= w_so * LB.

@@ -11,16 +11,7 @@ using testing::solve_checked;
 
 namespace {
 
-SolverOptions opts(HighLevel hl, LowLevelKind ll, double w, double r = INFINITY, double wh = 1) {
-  SolverOptions o;
-  o.high_level = hl;
-  o.policy.kind = ll;
-  o.policy.w_so = w;
-  o.policy.r = r;
-  o.policy.w_h = wh;
-  o.time_limit = 30;
-  return o;
-}
+SolverOptions opts(HighLevel hl, LowLevelKind ll, double w, double r = INFINITY, double wh = 1) { return testing::options(hl, ll, w, r, wh); }
 
 std::vector<SolverOptions> every_setting(double w) {
   std::vector<SolverOptions> out;

@@ -20,6 +20,25 @@ SolverOptions cbs(HeuristicKind h, bool corridor = true) {
   o.time_limit = 30;
   return o;
 }
+// A w x h grid whose cells are blocked with probability 1 / one_in; its free cells in `free`.
+Grid random_grid(std::mt19937& rng, int w, int h, int one_in, std::vector<int>& free) {
+  std::vector<std::string> rows(h, std::string(w, '.'));
+  for (auto& r : rows)
+    for (auto& ch : r) ch = rng() % one_in == 0 ? '@' : '.';
+  Grid g = grid_from_rows(rows);
+  free.clear();
+  for (int c = 0; c < g.cells(); ++c)
+    if (g.free[c]) free.push_back(c);
+  return g;
+}
+bool well_formed(const Instance& inst) {  // random draws may put two agents on one cell
+  try {
+    check_instance(inst);
+  } catch (...) {
+    return false;
+  }
+  return true;
+}
 }  // namespace
 
 TEST_CASE("vertex cover: exact on small graphs, a lower bound on large ones", "[heuristic]") {
@@ -41,24 +60,15 @@ TEST_CASE("vertex cover: exact on small graphs, a lower bound on large ones", "[
 TEST_CASE("heuristics keep CBS optimal and cut CT nodes", "[heuristic]") {
   std::mt19937 rng(99);
   for (int trial = 0; trial < 25; ++trial) {
-    std::vector<std::string> rows(4, std::string(5, '.'));
-    for (auto& r : rows)
-      for (auto& ch : r) ch = rng() % 7 == 0 ? '@' : '.';
-    Grid g = grid_from_rows(rows);
     std::vector<int> free;
-    for (int c = 0; c < g.cells(); ++c)
-      if (g.free[c]) free.push_back(c);
+    Grid g = random_grid(rng, 5, 4, 7, free);
     if (free.size() < 7) continue;
     std::shuffle(free.begin(), free.end(), rng);
     Instance inst;
     inst.grid = g;
     inst.starts = {free[0], free[1], free[2]};
     inst.goals = {free[3], free[4], free[5]};
-    try {
-      check_instance(inst);
-    } catch (...) {
-      continue;
-    }
+    if (!well_formed(inst)) continue;
     const int64_t opt = testing::brute_force_soc(inst);
     if (opt < 0) continue;
     INFO("trial " << trial);
@@ -175,13 +185,8 @@ TEST_CASE("rectangle reasoning RM keeps CBS optimal on random grids with obstacl
   int tried = 0, fired_rm = 0, fired_sg = 0;
   for (int trial = 0; trial < 20000 && fired_rm < 150; ++trial) {
     const int w = 5 + trial % 3, h = 6 + (trial / 3) % 2;
-    std::vector<std::string> rows(h, std::string(w, '.'));
-    for (auto& r : rows)
-      for (auto& ch : r) ch = rng() % 8 == 0 ? '@' : '.';
-    Grid g = grid_from_rows(rows);
     std::vector<int> free_cells;
-    for (int x = 0; x < g.cells(); ++x)
-      if (g.free[x]) free_cells.push_back(x);
+    Grid g = random_grid(rng, w, h, 8, free_cells);
     const int k = trial % 15 == 0 ? 3 : 2;  // three agents only on the 5-wide grids (the brute force is the cost)
     if (static_cast<int>(free_cells.size()) < 2 * k) continue;
     std::shuffle(free_cells.begin(), free_cells.end(), rng);
@@ -197,11 +202,7 @@ TEST_CASE("rectangle reasoning RM keeps CBS optimal on random grids with obstacl
         inst.goals.push_back(vertical ? g.cell(h - 1, j) : g.cell(j, w - 1));
       }
     }
-    try {
-      check_instance(inst);
-    } catch (...) {
-      continue;
-    }
+    if (!well_formed(inst)) continue;
     INFO("trial " << trial);
     SolverOptions o = cbs(trial % 2 ? HeuristicKind::WDG : HeuristicKind::Zero);
     o.node_limit = 5000;
@@ -267,11 +268,7 @@ TEST_CASE("rectangle and corridor reasoning keep CBS optimal on random open grid
         inst.goals.push_back(pick(a % 2, true));
       }
     }
-    try {
-      check_instance(inst);
-    } catch (...) {
-      continue;
-    }
+    if (!well_formed(inst)) continue;
     const int64_t opt = testing::brute_force_soc(inst);
     if (opt < 0) continue;
     INFO("trial " << trial);

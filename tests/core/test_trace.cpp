@@ -86,12 +86,7 @@ TEST_CASE("trace: round trip matches stats and solution on several instances", "
   int i = 0;
   for (const Case& c : cases) {
     Instance inst = load_instance(testing::bench_map(c.map), testing::bench_scen(c.map, 1), c.k);
-    SolverOptions o;
-    o.high_level = c.hl;
-    o.policy.kind = c.ll;
-    o.policy.w_so = c.w;
-    o.policy.r = c.r;
-    o.policy.w_h = c.wh;
+    SolverOptions o = testing::options(c.hl, c.ll, c.w, c.r, c.wh, 60);
     o.rectangle_kind = i % 2 ? RectangleKind::SG : RectangleKind::RM;
     Traced t = run_traced(inst, o, "rt" + std::to_string(i++) + ".json");
     INFO(c.map << " " << to_string(c.hl) << " " << to_string(c.ll));

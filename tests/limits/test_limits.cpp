@@ -26,16 +26,7 @@ struct Config {
   double w, r, wh;
 };
 
-SolverOptions options(const Config& c, double limit) {
-  SolverOptions o;
-  o.high_level = c.hl;
-  o.policy.kind = c.ll;
-  o.policy.w_so = c.w;
-  o.policy.r = c.r;
-  o.policy.w_h = c.wh;
-  o.time_limit = limit;
-  return o;
-}
+SolverOptions options(const Config& c, double limit) { return testing::options(c.hl, c.ll, c.w, c.r, c.wh, limit); }
 
 const Instance& big(const std::string& map) {  // loaded once per map: reading files is not timed
   static std::map<std::string, Instance> cache;

@@ -137,3 +137,23 @@ TEST_CASE("teaching: eecbs-queues: EECBS chooses from CLEANUP, OPEN and FOCAL", 
   CHECK(data(ecbs).result.stats.from_cleanup == 0);
   CHECK(data(ecbs).result.stats.from_open == 0);
 }
+
+TEST_CASE("teaching: rectangle-room: RM splits once on a cardinal rectangle, SG and no rectangles need 24 splits", "[teaching]") {
+  auto run = fixtures::solve("rectangle-room", "--high-level cbs");
+  const TraceData& d = data(run);
+  CHECK(d.result.stats.cost == 31);
+  REQUIRE(d.nodes[0].has_split);
+  const Conflict& split = d.nodes[0].split;
+  CHECK(split.type == ConflictType::Rectangle);
+  CHECK(split.card == Cardinality::Cardinal);
+  CHECK(split.cell1 == d.grid.cell(3, 3));
+  CHECK(split.cell2 == d.grid.cell(6, 6));
+  CHECK(d.result.stats.hl_expanded == 1);
+  for (const char* flags : {"--high-level cbs --rectangle sg", "--high-level cbs --no-rectangle"}) {
+    INFO(flags);
+    auto other = fixtures::solve("rectangle-room", flags);
+    CHECK(data(other).result.stats.cost == 31);
+    CHECK(data(other).result.stats.rectangle_splits == 0);
+    CHECK(data(other).result.stats.hl_expanded == 24);
+  }
+}
