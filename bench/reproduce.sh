@@ -5,6 +5,7 @@
 #   bench/reproduce.sh                        # solver build/core/weecbs, data ../shared/mapf-bench
 #   WEECBS_SOLVER=... WEECBS_BENCH_DIR=... JOBS=1 bench/reproduce.sh
 #   REPORT_ONLY=1 bench/reproduce.sh          # just rebuild docs/results/ from docs/results/runs/
+#   SWEEPS="rectangle" bench/reproduce.sh     # only these sweeps (and their reports)
 # The run CSVs are copied to docs/results/runs/, so the report can be rebuilt from a checkout.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -20,18 +21,28 @@ fi
 suffix=""; case "$commit" in *+dirty) suffix="-dirty" ;; esac
 out="${BENCH_OUT:-$root/out/bench/${commit:0:12}$suffix}"
 sweeps=(table4-llstats table2-wf tableA1-wso table3-wso cbspp-pp table1-wo)
+own=(rectangle)  # our own comparisons, reported in docs/results/<sweep>/ (no paper table)
+only="${SWEEPS:-}"  # e.g. SWEEPS=rectangle: run and report just these
+[ -z "$only" ] || { read -r -a pick <<< "$only"; sweeps=(); own=(); for s in "${pick[@]}"; do
+  case "$s" in rectangle) own+=("$s") ;; *) sweeps+=("$s") ;; esac; done; }
 echo "reproduce: solver $solver (commit $commit), results in $out" >&2
 runs="$root/docs/results/runs"
 if [ "${REPORT_ONLY:-0}" != 1 ]; then
-  for s in "${sweeps[@]}"; do
+  for s in "${sweeps[@]}" "${own[@]}"; do
     "$bench" run "$root/bench/sweeps/reduced/$s.toml" -j "${JOBS:-1}" --out "$out/r-$s"
   done
   mkdir -p "$runs"
-  for s in "${sweeps[@]}"; do  # temp + rename: a reader never sees half a file
+  for s in "${sweeps[@]}" "${own[@]}"; do  # temp + rename: a reader never sees half a file
     cp "$out/r-$s/results.csv" "$runs/.r-$s.csv.tmp" && mv "$runs/.r-$s.csv.tmp" "$runs/r-$s.csv"
   done
 fi
-csvs=()
-for s in "${sweeps[@]}"; do csvs+=("$runs/r-$s.csv"); done
-"$bench" report "${csvs[@]}" --out "$root/docs/results" --preamble "$root/docs/results/preamble.md" \
-  --title "Reproducing Veerapaneni et al. (AAAI 2023) with reduced runs"
+if [ "${#sweeps[@]}" -gt 0 ]; then
+  csvs=()
+  for s in "${sweeps[@]}"; do csvs+=("$runs/r-$s.csv"); done
+  "$bench" report "${csvs[@]}" --out "$root/docs/results" --preamble "$root/docs/results/preamble.md" \
+    --title "Reproducing Veerapaneni et al. (AAAI 2023) with reduced runs"
+fi
+for s in "${own[@]}"; do
+  "$bench" report "$runs/r-$s.csv" --out "$root/docs/results/$s" --preamble "$root/docs/results/$s/preamble.md" \
+    --title "$(sed -n 's/^title = "\(.*\)"/\1/p' "$root/bench/sweeps/reduced/$s.toml")"
+done

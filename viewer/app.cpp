@@ -294,15 +294,16 @@ void App::finish_job() {
   }
   drop_snapshot();
   std::unique_ptr<Job> job = std::move(state_.job);
-  if (auto* load = dynamic_cast<LoadJob*>(job.get())) state_.last_load_s = load->seconds();
+  auto* load = dynamic_cast<LoadJob*>(job.get());
+  if (load) state_.last_load_s = load->seconds();
   std::unique_ptr<Run> run = job->take_run();
+  if (load && state_.job_cancelled) {  // stopped by the user: not an error, and nothing to add
+    state_.status = "load cancelled";
+    return;
+  }
   if (!run) {
     fail(job->error().empty() ? job->title() + " failed" : job->error());
     state_.status.clear();
-    return;
-  }
-  if (state_.job_cancelled && run->origin == RunOrigin::TraceFile) {
-    state_.status = "load cancelled";
     return;
   }
   add_run(std::move(run));

@@ -8,6 +8,7 @@
 #include <set>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "trace_format.hpp"
 
@@ -610,6 +611,30 @@ class Reader : public nlohmann::json_sax<json> {
   }
 };
 
+// Feeds the parser the file in 1 MB blocks, counting them and checking for a cancel between
+// blocks (nlohmann reads through the streambuf, so the exception leaves the parser cleanly).
+class BlockReader : public std::streambuf {
+ public:
+  BlockReader(std::ifstream& in, const std::string& path, TraceReadControl& c) : in_(in), path_(path), c_(c), buf_(size_t{1} << 20) {}
+
+ protected:
+  int_type underflow() override {
+    if (c_.cancel.load(std::memory_order_relaxed)) throw TraceError(path_ + ": loading cancelled");
+    in_.read(buf_.data(), static_cast<std::streamsize>(buf_.size()));
+    const std::streamsize got = in_.gcount();
+    if (got <= 0) return traits_type::eof();
+    setg(buf_.data(), buf_.data(), buf_.data() + got);
+    c_.bytes.fetch_add(static_cast<uint64_t>(got), std::memory_order_relaxed);
+    return traits_type::to_int_type(buf_[0]);
+  }
+
+ private:
+  std::ifstream& in_;
+  const std::string& path_;
+  TraceReadControl& c_;
+  std::vector<char> buf_;
+};
+
 }  // namespace
 
 TraceData read_trace_string(const std::string& text, const std::string& name) {
@@ -621,17 +646,22 @@ TraceData read_trace_string(const std::string& text, const std::string& name) {
   return d;
 }
 
-TraceData read_trace(const std::string& path) {
+TraceData read_trace(const std::string& path, TraceReadControl* control) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw TraceError(path + ": is a folder, not a trace file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw TraceError(path + ": cannot open the trace");
   const auto size = std::filesystem::file_size(path, ec);
   if (ec || size == 0) throw TraceError(path + ": empty file (not a trace)");
+  TraceReadControl own;
+  TraceReadControl& c = control ? *control : own;
+  c.size = static_cast<uint64_t>(size);
   // Parsed from the stream: memory holds the loaded arrays, never the file's text too.
   TraceData d;
   Reader r(d, path, static_cast<size_t>(size));
-  nlohmann::json::sax_parse(in, &r, nlohmann::json::input_format_t::json, true);
+  BlockReader blocks(in, path, c);
+  std::istream stream(&blocks);
+  nlohmann::json::sax_parse(stream, &r, nlohmann::json::input_format_t::json, true);
   r.finish();
   return d;
 }

@@ -142,6 +142,22 @@ TEST_CASE("trace: round trip matches stats and solution on several instances", "
   }
 }
 
+TEST_CASE("trace: reading reports the bytes read and stops when cancelled", "[trace]") {
+  // Several MB of pops, so the reader needs several 1 MB blocks.
+  Instance inst = load_instance(testing::bench_map("den312d"), testing::bench_scen("den312d", 1), 150);
+  Traced t = run_traced(inst, testing::options(HighLevel::EECBS, LowLevelKind::Focal, 2), "progress.json");
+  const std::string path = testing::temp_path("progress.json");
+  TraceReadControl c;
+  TraceData d = read_trace(path, &c);
+  CHECK(d.finished);
+  REQUIRE(c.size > (uint64_t{2} << 20));
+  CHECK(c.bytes == c.size);
+  TraceReadControl stop;
+  stop.cancel = true;
+  CHECK_THROWS_WITH(read_trace(path, &stop), Contains("loading cancelled"));
+  CHECK(stop.bytes == 0);
+}
+
 TEST_CASE("trace: pop and event caps are recorded in the file", "[trace]") {
   Instance inst = load_instance(testing::bench_map("random-32-32-20"), testing::bench_scen("random-32-32-20", 2), 60);
   SolverOptions o;

@@ -3,6 +3,7 @@
 #include "fixtures.hpp"
 #include "model/bundled.hpp"
 #include "model/file_names.hpp"
+#include "model/load_job.hpp"
 #include "model/open_file.hpp"
 #include "model/recent.hpp"
 #include "model/solver_flags.hpp"
@@ -133,4 +134,21 @@ TEST_CASE("open: file name helpers", "[open]") {
   CHECK(join_path(".", "x") == "x");
   CHECK(join_path("a/", "x") == "a/x");
   CHECK(join_path("a", "/x") == "/x");
+}
+
+TEST_CASE("load job: progress counts the bytes read, a cancel ends the load without a run", "[open]") {
+  auto solved = fixtures::solve("r-loop", "--high-level ecbs --low-level wf -w 2 --r 0");
+  REQUIRE(solved);
+  REQUIRE(!solved->trace_json.empty());
+  LoadJob load(solved->trace_json);
+  while (load.step()) {
+  }
+  CHECK(load.progress().fraction == Approx(1.0));
+  REQUIRE(load.take_run());
+  LoadJob cancelled(solved->trace_json);
+  cancelled.cancel();  // before the first block: nothing is read
+  while (cancelled.step()) {
+  }
+  CHECK(cancelled.take_run() == nullptr);
+  CHECK(cancelled.error().find("loading cancelled") != std::string::npos);
 }

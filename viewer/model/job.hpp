@@ -19,6 +19,7 @@ struct JobProgress {
   int64_t nodes = 0;       // CT nodes recorded so far
   int64_t pops = 0;        // low-level pops recorded so far
   std::string phase;       // "loading", "solving", ...
+  double fraction = -1;    // share done when known (trace loads), else -1
 };
 
 class Job {

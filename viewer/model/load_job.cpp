@@ -4,6 +4,8 @@
 
 #include "weecbs/trace.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <new>
 
 namespace weecbs::viewer {
@@ -13,7 +15,7 @@ LoadJob::LoadJob(std::string path) : path_(std::move(path)), start_(std::chrono:
 bool LoadJob::step() {
   if (done_) return false;
   try {
-    data_ = std::make_unique<TraceData>(read_trace(path_));
+    data_ = std::make_unique<TraceData>(read_trace(path_, &control_));
   } catch (const std::bad_alloc&) {
     error_ = path_ + ": out of memory loading the trace";
   } catch (const std::exception& e) {
@@ -27,7 +29,11 @@ bool LoadJob::step() {
 JobProgress LoadJob::progress() const {
   JobProgress p;
   p.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  p.phase = done_ ? "done" : "reading";
+  const uint64_t size = control_.size, bytes = control_.bytes;
+  if (size > 0) p.fraction = static_cast<double>(std::min(bytes, size)) / static_cast<double>(size);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "reading %.0f of %.0f MB", static_cast<double>(bytes) / 1e6, static_cast<double>(size) / 1e6);
+  p.phase = done_ ? "done" : size > 0 ? buf : "reading";
   return p;
 }
 

@@ -1,7 +1,10 @@
-// Loading a trace file: one step (the core reader), off the UI thread natively.
+// Loading a trace file: one step (the core reader), off the UI thread natively, with its
+// progress (bytes read) and a cancel that stops the reader.
 #pragma once
 
 #include "model/job.hpp"
+
+#include "weecbs/trace.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -13,7 +16,7 @@ class LoadJob : public Job {
  public:
   explicit LoadJob(std::string path);
   bool step() override;
-  void cancel() override {}  // the reader is one call; a cancelled load is dropped when it ends
+  void cancel() override { control_.cancel = true; }  // the reader stops within a block
   JobProgress progress() const override;
   std::string title() const override { return "loading " + path_; }
   std::unique_ptr<Run> take_run() override;
@@ -23,6 +26,7 @@ class LoadJob : public Job {
  private:
   std::string path_;
   std::unique_ptr<TraceData> data_;
+  TraceReadControl control_;
   std::string error_;
   std::atomic<bool> done_{false};
   std::chrono::steady_clock::time_point start_;

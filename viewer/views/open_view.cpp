@@ -79,7 +79,7 @@ OpenActions draw_open_view(SolveForm& form, const std::vector<BundledInstance>& 
       ImGui::Text("LL calls %lld  expanded %lld  pops recorded %lld", static_cast<long long>(p.stats.ll_calls), static_cast<long long>(p.stats.ll_expanded),
                   static_cast<long long>(p.pops));
     }
-    const float frac = static_cast<float>(std::fmod(p.elapsed, 2.0) / 2.0);
+    const float frac = static_cast<float>(p.fraction >= 0 ? p.fraction : std::fmod(p.elapsed, 2.0) / 2.0);  // else a sweep
     ImGui::ProgressBar(frac, ImVec2(-1, 4), "");
     if (const auto* sj = dynamic_cast<const SolveJob*>(job); sj && sj->paused()) {
       ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "paused at a breakpoint: %s", sj->hit().why.c_str());

@@ -3,6 +3,8 @@
 // (--trace-pops, --trace-max-events) and hands what it keeps to a sink: a streaming JSON
 // file, a Chrome Trace Event file, or an in-memory TraceData (the viewer's live solve).
 // File sinks stream (memory stays bounded) and write atomically (temp file, then rename).
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -91,7 +93,14 @@ void write_trace_file(const TraceData& d, const std::string& path);
 
 // Loads a JSON trace into `out`. Throws TraceError naming the file and position for
 // malformed, truncated or inconsistent files and for unknown major versions.
-TraceData read_trace(const std::string& path);
+// Progress and cancellation of a read_trace running on another thread: the reader counts
+// the bytes it has consumed and, once `cancel` is set, stops within a block (1 MB) with a
+// TraceError that says the load was cancelled.
+struct TraceReadControl {
+  std::atomic<bool> cancel{false};
+  std::atomic<uint64_t> bytes{0}, size{0};
+};
+TraceData read_trace(const std::string& path, TraceReadControl* control = nullptr);
 TraceData read_trace_string(const std::string& text, const std::string& name);
 
 }  // namespace weecbs
