@@ -2,6 +2,7 @@
 // own SolveJob and model, so these also test the in-app solve end to end).
 #include "fixtures.hpp"
 #include "model/bundled.hpp"
+#include "model/describe.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -148,6 +149,7 @@ TEST_CASE("teaching: rectangle-room: RM splits once on a cardinal rectangle, SG 
   CHECK(split.card == Cardinality::Cardinal);
   CHECK(split.cell1 == d.grid.cell(3, 3));
   CHECK(split.cell2 == d.grid.cell(6, 6));
+  CHECK(conflict_text(d.grid, split) == "rectangle a0 / a1 at (3,3)-(6,6) t=11 (cardinal)");  // the Inspector's "split on"
   CHECK(d.result.stats.hl_expanded == 1);
   for (const char* flags : {"--high-level cbs --rectangle sg", "--high-level cbs --no-rectangle"}) {
     INFO(flags);

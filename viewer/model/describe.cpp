@@ -12,7 +12,8 @@ std::string cell_text(const Grid& g, int cell) {
 std::string conflict_text(const Grid& g, const Conflict& c) {
   std::string s = to_string(c.type);
   s.append(" a").append(std::to_string(c.a1)).append(" / a").append(std::to_string(c.a2)).append(" at ").append(cell_text(g, c.cell1));
-  if (c.type == ConflictType::Edge) s.append("<->").append(cell_text(g, c.cell2));
+  if (c.type == ConflictType::Edge || c.type == ConflictType::Corridor) s.append("<->").append(cell_text(g, c.cell2));
+  if (c.type == ConflictType::Rectangle && c.cell2 >= 0) s.append("-").append(cell_text(g, c.cell2));  // opposite corners
   s.append(" t=").append(std::to_string(c.t));
   if (c.card != Cardinality::Unknown) s.append(" (").append(to_string(c.card)).append(")");
   return s;

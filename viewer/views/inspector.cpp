@@ -168,7 +168,10 @@ void draw_inspector(Run& run) {
     while (clip.Step())
       for (int row = clip.DisplayStart; row < clip.DisplayEnd; ++row) {
         const Conflict& c = nd.conflicts[shown[row]];
-        const bool is_split = n.has_split && c.a1 == n.split.a1 && c.a2 == n.split.a2 && c.t == n.split.t && c.cell1 == n.split.cell1;
+        // a corridor or rectangle split keeps the time of the conflict it replaced, not its cell
+        const bool symmetric = n.split.type == ConflictType::Corridor || n.split.type == ConflictType::Rectangle;
+        const bool same_pair = (c.a1 == n.split.a1 && c.a2 == n.split.a2) || (symmetric && c.a1 == n.split.a2 && c.a2 == n.split.a1);
+        const bool is_split = n.has_split && same_pair && c.t == n.split.t && (symmetric || c.cell1 == n.split.cell1);
         char label[160];
         std::snprintf(label, sizeof label, "%s%s##c%d", is_split ? "* " : "", conflict_text(g, c).c_str(), shown[row]);
         if (ImGui::Selectable(label, std::lround(run.cursor.t) == c.t)) jump_to_conflict(run, c);
