@@ -131,14 +131,18 @@
       await new Promise(function (resolve) { requestAnimationFrame(function () { setTimeout(resolve, 0); }); });
     }
     const taken = Module.ccall('weecbs_open_file', 'number', ['string'], [path]) === 1;
-    if (big) {
-      // the load runs in the next frames; clear the note once the app has the run (or an error)
-      const clear = function () {
+    const isTrace = /\.json$/i.test(path);
+    if (big || (taken && isTrace)) {
+      // the load runs in the next frames; once the app has the run (or an error): clear the
+      // note, and free a trace's copy in the in-memory FS (the app holds the loaded model;
+      // File > Export writes it again from there)
+      const done = function () {
         const s = window.weecbsState();
-        if (!s || s.solving) { requestAnimationFrame(clear); return; }
-        statusEl.textContent = '';
+        if (!s || s.solving) { requestAnimationFrame(done); return; }
+        if (big) statusEl.textContent = '';
+        if (isTrace) { try { Module.FS.unlink(path); } catch (e) { /* already gone */ } }
       };
-      requestAnimationFrame(clear);
+      requestAnimationFrame(done);
     }
     return taken;
   }

@@ -186,7 +186,7 @@ TEST_CASE("rectangle reasoning RM keeps CBS optimal on random grids with obstacl
   for (int trial = 0; trial < 20000 && fired_rm < 150; ++trial) {
     const int w = 5 + trial % 3, h = 6 + (trial / 3) % 2;
     std::vector<int> free_cells;
-    Grid g = random_grid(rng, w, h, 8, free_cells);
+    Grid g = random_grid(rng, w, h, 4 + trial % 5, free_cells);  // 12% to 25% blocked
     const int k = trial % 15 == 0 ? 3 : 2;  // three agents only on the 5-wide grids (the brute force is the cost)
     if (static_cast<int>(free_cells.size()) < 2 * k) continue;
     std::shuffle(free_cells.begin(), free_cells.end(), rng);
@@ -228,13 +228,18 @@ TEST_CASE("rectangle reasoning RM keeps CBS optimal on random grids with obstacl
   REQUIRE(fired_sg < fired_rm);  // RM finds rectangles SG cannot
 }
 
-TEST_CASE("rectangle reasoning RM: a rectangle one agent could enter ahead of the clock is refused", "[rectangle]") {
-  // Found by a long run of the random test above without the "no cell of R ahead of the
-  // clock" check: CBS then returned cost 15.
-  Instance inst = make({".......", "....@@.", "......@", "@.....@", "@.@....", ".....@."}, {{5, 0}, {0, 3}}, {{5, 6}, {5, 4}});
-  Stats st = solve_checked(inst, cbs(HeuristicKind::Zero));
+TEST_CASE("rectangle reasoning RM: rectangles an agent could enter early or through the wrong edge are refused", "[rectangle]") {
+  // Found by long runs of the random test above with one check switched off: without "no
+  // cell of R ahead of the clock" CBS returned cost 15 on the first, without "not on time
+  // just outside R's entry edges" 9 on the second.
+  Instance early = make({".......", "....@@.", "......@", "@.....@", "@.@....", ".....@."}, {{5, 0}, {0, 3}}, {{5, 6}, {5, 4}});
+  Stats st = solve_checked(early, cbs(HeuristicKind::Zero));
   REQUIRE(st.cost == 14);
-  REQUIRE(st.cost == testing::brute_force_soc(inst));
+  REQUIRE(st.cost == testing::brute_force_soc(early));
+  Instance edge = make({".@...", "....@", ".....", "@..@.", ".....", "....."}, {{1, 2}, {2, 3}}, {{2, 1}, {5, 0}});
+  st = solve_checked(edge, cbs(HeuristicKind::Zero));
+  REQUIRE(st.cost == 8);
+  REQUIRE(st.cost == testing::brute_force_soc(edge));
 }
 
 TEST_CASE("rectangle and corridor reasoning keep CBS optimal on random open grids", "[rectangle][corridor]") {

@@ -3,12 +3,14 @@
 #include "fixtures.hpp"
 #include "model/bundled.hpp"
 #include "model/file_names.hpp"
+#include "model/exports.hpp"
 #include "model/load_job.hpp"
 #include "model/open_file.hpp"
 #include "model/recent.hpp"
 #include "model/solver_flags.hpp"
 
 #include "weecbs/error.hpp"
+#include "weecbs/trace.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -144,7 +146,19 @@ TEST_CASE("load job: progress counts the bytes read, a cancel ends the load with
   while (load.step()) {
   }
   CHECK(load.progress().fraction == Approx(1.0));
-  REQUIRE(load.take_run());
+  auto loaded = load.take_run();
+  REQUIRE(loaded);
+  // with the file gone (the web page frees uploads), Export writes the loaded model again
+  const std::string copy = "viewer-test-gone.trace.json";
+  std::string bytes, error;
+  REQUIRE(trace_json_text(*loaded, bytes, error));
+  loaded->trace_json = copy;
+  std::remove(copy.c_str());
+  std::string again;
+  REQUIRE(trace_json_text(*loaded, again, error));
+  const TraceData back = read_trace_string(again, copy);
+  CHECK(back.nodes.size() == loaded->data->nodes.size());
+  CHECK(back.result.stats.cost == loaded->data->result.stats.cost);
   LoadJob cancelled(solved->trace_json);
   cancelled.cancel();  // before the first block: nothing is read
   while (cancelled.step()) {

@@ -111,6 +111,11 @@ test('the downloaded trace opens again through the file picker', async () => {
   assert.equal(s.run.nodes, state.run.nodes);
   assert.equal(s.run.cost, state.run.cost);
   assert.equal(s.run.selected_node, state.run.solution_node);
+  // the page frees the uploaded file once the trace is loaded; Export writes the model again
+  await page.waitForFunction(() => !window.Module.FS.analyzePath('/uploads/again.trace.json').exists, null, { timeout: 5000 });
+  const again = JSON.parse((await download('export trace')).bytes.toString());
+  assert.equal(again.events.filter((x) => x.e === 'node').length, state.run.nodes);
+  assert.equal(again.result.cost, state.run.cost);
 });
 
 test('malformed files: a cut-off trace, a bad scen row, a binary file', async () => {

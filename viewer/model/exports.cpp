@@ -5,7 +5,9 @@
 #include "weecbs/path.hpp"
 #include "weecbs/paths_io.hpp"
 #include "weecbs/stats_csv.hpp"
+#include "weecbs/trace.hpp"
 
+#include <filesystem>
 #include <sstream>
 
 namespace weecbs::viewer {
@@ -37,6 +39,15 @@ bool trace_json_text(const Run& run, std::string& out, std::string& error) {
   if (run.trace_json.empty()) {
     error = "this run has no JSON trace to export";
     return false;
+  }
+  std::error_code ec;
+  if (!std::filesystem::exists(run.trace_json, ec) && run.data) {
+    // the file is gone (the web page frees an uploaded trace once it is loaded): write the
+    // loaded model again; the same run, with event times 0 (docs/trace.md)
+    std::ostringstream text;
+    write_trace(*run.data, text);
+    out = std::move(text).str();
+    return true;
   }
   return read_file_bytes(run.trace_json, out, &error);
 }
