@@ -249,3 +249,20 @@ TEST_CASE("app: the bundled list's first button solves in a frame", "[app]") {
   REQUIRE(app.active_run());
   CHECK(app.active_run()->source_path.find(app.state().bundled.front().name) != std::string::npos);
 }
+
+TEST_CASE("app: a node split on a rectangle has the rectangle outlined on the map", "[app]") {
+  TestHost th;
+  Options o = scripted();
+  o.file = fixtures::scen_path("rectangle-room");  // RM splits the root on a rectangle
+  o.select_node = 0;
+  App app(o, th.host());
+  REQUIRE(app.active_run());
+  REQUIRE(app.active_run()->data->nodes[0].split.type == ConflictType::Rectangle);
+  Headless h;
+  h.frame([&] { app.frame(); });
+  h.frame([&] { app.frame(); });
+  CHECK(app.state().runs[app.state().active].map.drawn_split_rectangle);
+  select_node(*app.active_run(), app.active_run()->data->solution_node);  // a leaf: no split
+  h.frame([&] { app.frame(); });
+  CHECK_FALSE(app.state().runs[app.state().active].map.drawn_split_rectangle);
+}

@@ -198,15 +198,16 @@ void draw_conflicts(const Ctx& x, const NodeDetail& nd, const Cursor& cur, const
 
 // The rectangle the node was split on (its corners are cell1 and cell2): the barrier
 // constraints of its children lie on two of its edges.
-void draw_split_rectangle(const Ctx& x, const TraceData& d, int node) {
-  if (node < 0 || node >= static_cast<int>(d.nodes.size())) return;
+bool draw_split_rectangle(const Ctx& x, const TraceData& d, int node) {
+  if (node < 0 || node >= static_cast<int>(d.nodes.size())) return false;
   const TraceNode& n = d.nodes[node];
-  if (!n.has_split || n.split.type != ConflictType::Rectangle || !x.g.is_free(n.split.cell1) || !x.g.is_free(n.split.cell2)) return;
+  if (!n.has_split || n.split.type != ConflictType::Rectangle || !x.g.is_free(n.split.cell1) || !x.g.is_free(n.split.cell2)) return false;
   const int a = n.split.cell1, b = n.split.cell2;
   const int r0 = std::min(x.g.row(a), x.g.row(b)), r1 = std::max(x.g.row(a), x.g.row(b));
   const int c0 = std::min(x.g.col(a), x.g.col(b)), c1 = std::max(x.g.col(a), x.g.col(b));
   const ImVec2 p = x.corner(x.g.cell(r0, c0)), q = x.corner(x.g.cell(r1, c1));
   x.dl->AddRect(p, ImVec2(q.x + x.cell, q.y + x.cell), with_alpha(colors::kConflict, 200), 0, 0, std::max(2.0f, x.cell * 0.12f));
+  return true;
 }
 
 // The selected search's expanded set up to the cursor's pop: a cell per popped cell,
@@ -368,7 +369,8 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
   }
 
   if (ui.show_constraints) draw_constraints(x, run, nd, ui, t);
-  if (ui.show_conflicts) draw_conflicts(x, nd, cur, ui, t), draw_split_rectangle(x, d, nd.node);
+  if (ui.show_conflicts) draw_conflicts(x, nd, cur, ui, t);
+  ui.drawn_split_rectangle = ui.show_conflicts && draw_split_rectangle(x, d, nd.node);
   if (rc) draw_trail(x, run, *rc);
 
   // agents at time t

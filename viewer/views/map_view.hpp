@@ -28,6 +28,7 @@ struct MapUi {
   int hovered_agent = -1;
   int hovered_cell = -1;
   int drawn_agents = 0, drawn_path_points = 0;  // last frame (bench, tests)
+  bool drawn_split_rectangle = false;            // last frame: the node's rectangle split outlined
 };
 
 // Draws into the current window: the scrubber row, then the canvas.
