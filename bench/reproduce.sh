@@ -23,8 +23,11 @@ out="${BENCH_OUT:-$root/out/bench/${commit:0:12}$suffix}"
 sweeps=(table4-llstats table2-wf tableA1-wso table3-wso cbspp-pp table1-wo)
 own=(rectangle)  # our own comparisons, reported in docs/results/<sweep>/ (no paper table)
 only="${SWEEPS:-}"  # e.g. SWEEPS=rectangle: run and report just these
-[ -z "$only" ] || { read -r -a pick <<< "$only"; sweeps=(); own=(); for s in "${pick[@]}"; do
-  case "$s" in rectangle) own+=("$s") ;; *) sweeps+=("$s") ;; esac; done; }
+if [ -n "$only" ]; then
+  read -r -a pick <<< "$only"
+  mine=" ${own[*]} "; sweeps=(); own=()
+  for s in "${pick[@]}"; do case "$mine" in *" $s "*) own+=("$s") ;; *) sweeps+=("$s") ;; esac; done
+fi
 echo "reproduce: solver $solver (commit $commit), results in $out" >&2
 runs="$root/docs/results/runs"
 if [ "${REPORT_ONLY:-0}" != 1 ]; then

@@ -594,7 +594,8 @@ void Solver::expand(int id, Queue q) {
   if (opt_.rectangle_reasoning && (n.split.type == ConflictType::Vertex || n.split.type == ConflictType::Rectangle)) {
     Conflict rect;
     Split rs;
-    if (rectangle_split(id, n.split, rect, rs)) n.split = rect, split = rs;
+    Rect r;
+    if (find_rectangle(n.split, r, rs, rect)) n.split = rect, split = rs;
     else if (n.split.type == ConflictType::Rectangle) n.split.type = ConflictType::Vertex, split = split_conflict(n.split);
   }
   n.status = NodeStatus::Expanded;

@@ -136,7 +136,7 @@ bool Solver::corridor_split(int node, const Conflict& c, Conflict& out, Split& s
 // paths; there E >= Manhattan distance already proves the conditions.
 namespace {
 constexpr int kMaxStretch = 128;  // steps on each side of the conflict (bounds the search for R)
-constexpr int kMaxChecks = 8;     // candidate rectangles checked, largest first
+constexpr size_t kMaxChecks = 8;  // candidate rectangles checked, largest first
 }  // namespace
 
 bool Solver::find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& out) {
@@ -177,10 +177,13 @@ bool Solver::find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& 
   const P v = mirror(c.cell1);
   auto clock = [&](P m) { return c.t + (m.x - v.x) + (m.y - v.y); };
   auto at = [&](int i, int t) { return mirror(pos(i, t)); };
+  const P start[2] = {mirror(inst_.starts[c.a1]), mirror(inst_.starts[c.a2])};
 
   // Candidates: R's top-left corner from an entry pair (H's entry sets the first row, V's
   // the first column), its bottom-right from an exit pair. Along a stretch x and y only
-  // grow, so each entry of H has one best entry of V (found with a moving pointer).
+  // grow, so each entry of H has one best entry of V (found with a moving pointer), and
+  // each entry (exit) contains the next: rectangles only shrink down either list, so the
+  // kMaxChecks largest use the first kMaxChecks of each.
   std::vector<RectCand>& cands = rect_cands_;
   cands.clear();
   rect_entries_.clear();
@@ -189,14 +192,14 @@ bool Solver::find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& 
     const int V = 1 - h;
     const size_t e0 = rect_entries_.size(), x0 = rect_exits_.size();
     const int last_entry = rm ? c.t : from[h];
-    for (int tau = from[h], sigma = from[V]; tau <= last_entry; ++tau) {
+    for (int tau = from[h], sigma = from[V]; tau <= last_entry && rect_entries_.size() - e0 < kMaxChecks; ++tau) {
       const P sh = at(h, tau);
       while (rm && sigma < c.t && at(V, sigma).x < sh.x) ++sigma;
       const P sv = at(V, sigma);
       if (sv.x >= sh.x && sv.y <= sh.y) rect_entries_.push_back({{sv.x, sh.y}, tau, sigma});
     }
     const int first_exit = rm ? c.t : to[h];
-    for (int tau = to[h], sigma = to[V]; tau >= first_exit; --tau) {
+    for (int tau = to[h], sigma = to[V]; tau >= first_exit && rect_exits_.size() - x0 < kMaxChecks; --tau) {
       const P gh = at(h, tau);
       while (rm && sigma > c.t && at(V, sigma).x > gh.x) --sigma;
       const P gv = at(V, sigma);
@@ -210,7 +213,7 @@ bool Solver::find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& 
       }
   }
   if (cands.empty()) return false;
-  const size_t n = std::min<size_t>(kMaxChecks, cands.size());
+  const size_t n = std::min(kMaxChecks, cands.size());
   std::partial_sort(cands.begin(), cands.begin() + static_cast<std::ptrdiff_t>(n), cands.end(), [](const RectCand& a, const RectCand& b) {
     if (a.area != b.area) return a.area > b.area;
     if (a.h != b.h) return a.h < b.h;  // a total order, so runs are deterministic
@@ -221,8 +224,7 @@ bool Solver::find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& 
   // BFS table only when that is not enough.
   auto early = [&](int i, P m, int extra, const uint16_t*& dist) {
     const int need = clock(m) + extra;
-    const P s = mirror(inst_.starts[agent[i]]);
-    if (std::abs(m.x - s.x) + std::abs(m.y - s.y) >= need) return false;
+    if (std::abs(m.x - start[i].x) + std::abs(m.y - start[i].y) >= need) return false;
     const int cell = cell_of(m);
     if (cell < 0 || !G.free[cell]) return false;
     if (!dist) dist = start_dist_.get(agent[i], inst_.starts[agent[i]], *bfs_);
@@ -245,7 +247,7 @@ bool Solver::find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& 
         if (early(i, {x, k.hi.y + 1}, -1, dist[i])) return false;
     }
     for (int i = 0; i < 2; ++i) {  // a start inside R, on time, must be on the entry edge
-      const P s = mirror(inst_.starts[agent[i]]);
+      const P s = start[i];
       const bool inside = s.x >= k.lo.x && s.x <= k.hi.x && s.y >= k.lo.y && s.y <= k.hi.y;
       if (inside && clock(s) == 0 && (i == h ? s.x != k.lo.x : s.y != k.lo.y)) return false;
     }
@@ -274,7 +276,6 @@ bool Solver::find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& 
     }
     // Both branches must cut the current paths, or a child would repeat its parent.
     if (!cuts(split.branch[0], H) || !cuts(split.branch[1], V)) continue;
-    r.h = k.h;
     const RectCorner &en = rect_entries_[k.entry], &ex = rect_exits_[k.exit];
     r.t_in[k.h] = en.t_h, r.t_in[1 - k.h] = en.t_v;
     r.t_out[k.h] = ex.t_h, r.t_out[1 - k.h] = ex.t_v;
@@ -289,12 +290,6 @@ bool Solver::find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& 
   return false;
 }
 
-bool Solver::rectangle_split(int, const Conflict& c, Conflict& out, Split& split) {
-  if (c.type != ConflictType::Vertex && c.type != ConflictType::Rectangle) return false;
-  Rect r;
-  return find_rectangle(c, r, split, out);
-}
-
 // Like the reference's RM: a barrier raises an agent's cost when all its shortest paths
 // (cost == LB) pass its entry and exit corners at the stretch's times (MDD singletons),
 // since between them every such path is an on-time staircase through R's far edge.
@@ -305,7 +300,7 @@ Cardinality Solver::rectangle_cardinality(int node, const Conflict& c, const Rec
     const PathRef p = cur_path_[agent[i]];
     if (p.cost() != cur_lb_[agent[i]]) continue;
     const std::vector<int32_t>* s = mdd_singletons(agent[i], node);
-    if (!s || r.t_out[i] > p.cost()) continue;
+    if (!s) continue;
     raised += (*s)[r.t_in[i]] == p.cells[r.t_in[i]] && (*s)[r.t_out[i]] == p.cells[r.t_out[i]];
   }
   return raised == 2 ? Cardinality::Cardinal : raised == 1 ? Cardinality::Semi : Cardinality::Non;

@@ -13,7 +13,6 @@ void StartDistances::init(int cells, int agents, size_t budget_bytes) {
   agent_in_.clear();
   used_.clear();
   clock_ = 0;
-  computed_ = 0;
 }
 
 const uint16_t* StartDistances::get(int agent, int start, GridBfs& bfs) {
@@ -31,7 +30,6 @@ const uint16_t* StartDistances::get(int agent, int start, GridBfs& bfs) {
     agent_in_[slot] = agent;
     slot_of_[agent] = slot;
     bfs.run(start, tables_[slot].data());
-    ++computed_;
   }
   used_[slot] = ++clock_;
   return tables_[slot].data();

@@ -164,12 +164,12 @@ void draw_inspector(Run& run) {
     shown.clear();
     for (size_t i = 0; i < nd.conflicts.size(); ++i)
       if (filter < 0 || nd.conflicts[i].a1 == filter || nd.conflicts[i].a2 == filter) shown.push_back(static_cast<int>(i));
+    // a corridor or rectangle split keeps the time of the conflict it replaced, not its cell
+    const bool symmetric = n.split.type == ConflictType::Corridor || n.split.type == ConflictType::Rectangle;
     clip.Begin(static_cast<int>(shown.size()));
     while (clip.Step())
       for (int row = clip.DisplayStart; row < clip.DisplayEnd; ++row) {
         const Conflict& c = nd.conflicts[shown[row]];
-        // a corridor or rectangle split keeps the time of the conflict it replaced, not its cell
-        const bool symmetric = n.split.type == ConflictType::Corridor || n.split.type == ConflictType::Rectangle;
         const bool same_pair = (c.a1 == n.split.a1 && c.a2 == n.split.a2) || (symmetric && c.a1 == n.split.a2 && c.a2 == n.split.a1);
         const bool is_split = n.has_split && same_pair && c.t == n.split.t && (symmetric || c.cell1 == n.split.cell1);
         char label[160];

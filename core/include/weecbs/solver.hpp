@@ -96,12 +96,11 @@ class Solver {
     int x, y;
   };
   struct Rect {  // a rectangle found for a vertex conflict
-    int h = 0;              // which of the conflict's agents (0: a1, 1: a2) crosses horizontally
-    int t_in[2], t_out[2];  // per agent: when its stretch is at R's entry and exit corners
+    int t_in[2], t_out[2];  // per agent (0: a1, 1: a2): when its stretch is at R's entry and exit corners
   };
-  // The rectangle for vertex conflict c (its barrier constraints in split), if one is sound.
+  // The rectangle for vertex conflict c (out: the rectangle conflict, split: its barrier
+  // constraints), if one is sound.
   bool find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& out);
-  bool rectangle_split(int node, const Conflict& c, Conflict& out, Split& split);
   Cardinality rectangle_cardinality(int node, const Conflict& c, const Rect& r);
   int earliest_arrival(int agent, int node, int target, bool avoid_corridor);
   void push(int id);

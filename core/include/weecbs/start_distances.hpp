@@ -18,7 +18,6 @@ class StartDistances {
   // calls stay valid (at least two slots, least recently used evicted first).
   const uint16_t* get(int agent, int start, GridBfs& bfs);
   size_t bytes() const { return tables_.size() * static_cast<size_t>(cells_) * sizeof(uint16_t); }
-  int64_t computed() const { return computed_; }
 
  private:
   int cells_ = 0, capacity_ = 0;
@@ -27,7 +26,6 @@ class StartDistances {
   std::vector<int32_t> agent_in_; // per slot, -1 when free
   std::vector<uint64_t> used_;    // per slot, last use (LRU)
   uint64_t clock_ = 0;
-  int64_t computed_ = 0;
 };
 
 }  // namespace weecbs
