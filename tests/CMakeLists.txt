@@ -1,6 +1,16 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
+# catch_discover_tests passes test names through CMake lists: a ';' in a name splits it, and
+# the ctest entry then matches no test case and passes without running anything.
+file(GLOB_RECURSE _weecbs_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+foreach(_f IN LISTS _weecbs_test_sources)
+  file(STRINGS "${_f}" _bad REGEX "TEST_CASE\\(\"[^\"]*;")
+  if(_bad)
+    message(FATAL_ERROR "${_f}: a TEST_CASE name contains ';' (ctest would skip it): use ',' instead")
+  endif()
+endforeach()
+
 # Core tests (solver, parsers, validator, trace).
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/core/CMakeLists.txt")
   add_subdirectory(core)

@@ -157,7 +157,7 @@ TEST_CASE("pp fails where cbspp resolves the conflict", "[pp]") {
   REQUIRE(st.hl_expanded >= 1);
 }
 
-TEST_CASE("pp solves an easy benchmark instance with one CT node; cbspp's root equals it", "[pp][bench]") {
+TEST_CASE("pp solves an easy benchmark instance with one CT node, cbspp's root equals it", "[pp][bench]") {
   Instance inst = load_instance(testing::bench_map("den520d"), testing::bench_scen("den520d", 1), 50);
   SolverOptions pp = opts(HighLevel::PP, LowLevelKind::Focal, 1, INFINITY, 1.5);
   Stats a = solve_checked(inst, pp);
@@ -186,7 +186,7 @@ TEST_CASE("limits end a run with a status", "[limits]") {
   REQUIRE(n.stats().status == Status::NodeLimit);
 }
 
-TEST_CASE("stepping the solver gives the same run as solve(); cancel stops it", "[steps]") {
+TEST_CASE("stepping the solver gives the same run as solve(), cancel stops it", "[steps]") {
   Instance inst = load_instance(testing::bench_map("den312d"), testing::bench_scen("den312d", 1), 120);
   SolverOptions o = opts(HighLevel::EECBS, LowLevelKind::WF, 2, 5, 8);
   Solver whole(inst, o);

@@ -177,7 +177,7 @@ TEST_CASE("plot: ticks, numbers, a software-rasterised chart", "[plot]") {
   CHECK(png.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
 }
 
-TEST_CASE("compare: two runs align by branch constraints; selection is linked", "[compare]") {
+TEST_CASE("compare: two runs align by branch constraints, selection is linked", "[compare]") {
   auto a = fixtures::solve("r-loop", "--high-level ecbs --low-level wf -w 2 --r 0");
   auto b = fixtures::solve("r-loop", "--high-level ecbs --low-level wf -w 2 --r 2");
   REQUIRE(a);
@@ -217,6 +217,7 @@ TEST_CASE("compare: two runs align by branch constraints; selection is linked", 
   // linked selection: a node picked in A selects its match (or its nearest matched ancestor's) in B
   CompareUi ui;
   build_comparison(*a, *b, ui.cmp);
+  select_node(*a, 0);  // runs open at their solution: start elsewhere so picking it is a change
   link_compare(ui, *a, *b);  // first call: remembers both cursors
   const int deep = a->data->solution_node;
   select_node(*a, deep);
@@ -294,7 +295,7 @@ TEST_CASE("app: s / j / k step the linked cursor, b steps to breakpoint hits, a 
   CHECK(run->cursor.pop > 0);
 }
 
-TEST_CASE("app: --select-search and --pop select a search and pop at start; bad ids are messages", "[app][replay]") {
+TEST_CASE("app: --select-search and --pop select a search and pop at start, bad ids are messages", "[app][replay]") {
   TestHost th;
   Options o;
   o.frames = 1;

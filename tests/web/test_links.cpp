@@ -65,7 +65,7 @@ TEST_CASE("links parse and format like URLSearchParams") {
   CHECK_FALSE(parse_share_link("instance=x&t=nan", l, err));
 }
 
-TEST_CASE("a link solves its bundled instance and selects its node; the app's link round-trips") {
+TEST_CASE("a link solves its bundled instance and selects its node, the app's link round-trips") {
   App app(scripted());
   REQUIRE(open_share_link(app, "instance=eecbs-queues&node=7"));
   const Run* r = app.active_run();
@@ -101,7 +101,7 @@ TEST_CASE("a link solves its bundled instance and selects its node; the app's li
   CHECK(app.state().runs.size() == 2);
 }
 
-TEST_CASE("a trace or an uploaded instance has no link; nothing open after a failed link keeps the URL") {
+TEST_CASE("a trace or an uploaded instance has no link, nothing open after a failed link keeps the URL") {
   App app(scripted());
   CHECK(share_link_of(app) == std::optional<std::string>(""));
   CHECK_FALSE(open_share_link(app, "instance=nope"));
@@ -142,7 +142,7 @@ TEST_CASE("the page's commands") {
   CHECK(app.state().runs.size() == 1);
 }
 
-TEST_CASE("a restored layout is not re-tiled at the start or when a run opens; a resize re-tiles") {
+TEST_CASE("a restored layout is not re-tiled at the start or when a run opens, a resize re-tiles") {
   platform::Headless ui;
   platform::Host host;
   host.layout_restored = [] { return true; };
