@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "trace_format.hpp"
+#include "ct_node.hpp"
 #include "trace_json_writer.hpp"
 #include "weecbs/atomic_file.hpp"
 
@@ -78,7 +79,7 @@ void write_trace(const TraceData& d, std::ostream& out) {
   w.header(trace_format::instance_json(d).dump(), trace_format::params_json(d.params).dump());
   for (const TraceNode& n : d.nodes) {
     if (!n.recorded) continue;
-    TraceNodeView v{n.id, n.parent, n.depth, n.status == NodeStatus::Expanded ? NodeStatus::Open : n.status, n.is_bypass, n.cost, n.lb, n.h,
+    TraceNodeView v{n.id, n.parent, n.depth, n.status == NodeStatus::Expanded ? NodeStatus::Open : n.status, n.is_bypass, n.cost, n.g, n.h,
                     n.h_hat, n.d, n.num_conflicts, d.constraints_of(n.id), {}};
     for (const TraceDelta& x : d.deltas_of(n.id)) v.deltas.push_back({x.agent, x.lb, d.path_cells(x.path)});
     w.node(v);
