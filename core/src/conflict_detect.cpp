@@ -1,4 +1,4 @@
-#include "weecbs/conflict_detect.hpp"
+#include "conflict_detect.hpp"
 
 namespace weecbs {
 

@@ -1,4 +1,4 @@
-#include "weecbs/constraint_table.hpp"
+#include "constraint_table.hpp"
 
 #include <algorithm>
 

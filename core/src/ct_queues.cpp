@@ -1,4 +1,4 @@
-#include "weecbs/ct_queues.hpp"
+#include "ct_queues.hpp"
 
 #include <algorithm>
 

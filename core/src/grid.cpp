@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "weecbs/error.hpp"
-#include "weecbs/text_lines.hpp"
+#include "text_lines.hpp"
 
 namespace weecbs {
 

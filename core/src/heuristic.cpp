@@ -1,9 +1,9 @@
-#include "weecbs/heuristic.hpp"
+#include "heuristic.hpp"
 
 #include <algorithm>
 #include <cstring>
 
-#include "weecbs/deadline.hpp"
+#include "deadline.hpp"
 
 namespace weecbs {
 

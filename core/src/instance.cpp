@@ -6,7 +6,7 @@
 #include <unordered_map>
 
 #include "weecbs/error.hpp"
-#include "weecbs/text_lines.hpp"
+#include "text_lines.hpp"
 
 namespace weecbs {
 namespace {

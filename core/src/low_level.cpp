@@ -1,10 +1,10 @@
-#include "weecbs/low_level.hpp"
+#include "low_level.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
-#include "weecbs/deadline.hpp"
+#include "deadline.hpp"
 
 namespace weecbs {
 namespace {

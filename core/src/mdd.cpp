@@ -1,4 +1,4 @@
-#include "weecbs/mdd.hpp"
+#include "mdd.hpp"
 
 namespace weecbs {
 

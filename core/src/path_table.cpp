@@ -1,4 +1,4 @@
-#include "weecbs/path_table.hpp"
+#include "path_table.hpp"
 
 #include <algorithm>
 

@@ -3,7 +3,7 @@
 #include <cctype>
 
 #include "weecbs/error.hpp"
-#include "weecbs/text_lines.hpp"
+#include "text_lines.hpp"
 
 namespace weecbs {
 

@@ -1,4 +1,4 @@
-#include "weecbs/solver.hpp"
+#include "search.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,14 +6,14 @@
 #include <thread>
 #endif
 
-#include "weecbs/conflict_detect.hpp"
+#include "conflict_detect.hpp"
 
 namespace weecbs {
 namespace {
 constexpr double kEps = 1e-9;
 }
 
-Solver::Solver(const Instance& inst, const SolverOptions& opt, Observer* obs) : inst_(inst), opt_(opt), obs_(obs) {
+Search::Search(const Instance& inst, const SolverOptions& opt, Observer* obs) : inst_(inst), opt_(opt), obs_(obs) {
   if (opt_.high_level == HighLevel::CBS) opt_.policy.w_so = 1.0;  // CBS is the optimal special case
   if (opt_.high_level == HighLevel::PP) {
     // Prioritized planning: weighted A* (w_f = 1, OPEN by g + w_h * h) against hard constraints.
@@ -26,14 +26,14 @@ Solver::Solver(const Instance& inst, const SolverOptions& opt, Observer* obs) : 
 #endif
 }
 
-Status Solver::solve() {
+Status Search::solve() {
   begin();
   while (step()) {
   }
   return stats_.status;
 }
 
-void Solver::begin() {
+void Search::begin() {
   deadline_.restart();
   deadline_.set_limit(opt_.time_limit);
   const int k = inst_.agents();
@@ -66,7 +66,7 @@ void Solver::begin() {
   next_progress_ = progress_interval_;
 }
 
-bool Solver::step() {
+bool Search::step() {
   if (phase_ == Phase::Done) return false;
   if (check_limits()) return false;
   switch (phase_) {
@@ -79,7 +79,7 @@ bool Solver::step() {
   return phase_ != Phase::Done;
 }
 
-bool Solver::check_limits() {
+bool Search::check_limits() {
   if (deadline_.expired()) {
     finish(deadline_.cancelled() ? Status::Cancelled : Status::Timeout);
     return true;
@@ -95,7 +95,7 @@ bool Solver::check_limits() {
   return false;
 }
 
-void Solver::progress_tick() {
+void Search::progress_tick() {
   if (!progress_) return;
   double e = deadline_.elapsed();
   if (e < next_progress_) return;
@@ -103,7 +103,7 @@ void Solver::progress_tick() {
   progress_(*this);
 }
 
-size_t Solver::memory_bytes() const {
+size_t Search::memory_bytes() const {
   size_t b = dist_.data.bytes() + store_.bytes() + table_.bytes() + ll_.bytes() + queues_.bytes();
   b += nodes_.size() * sizeof(CTNode) + undo_.capacity() * sizeof(Undo) + mdd_cache_bytes_ + node_heap_bytes_ + start_dist_.bytes();
   b += pair_cache_.size() * 48 + pair_cache_.bucket_count() * sizeof(void*);
@@ -112,22 +112,22 @@ size_t Solver::memory_bytes() const {
 
 // A node's vectors once it is complete: most of a long search's memory is the conflict lists
 // of the generated, not yet expanded nodes. 16 bytes per allocation for malloc's headers.
-void Solver::account(const CTNode& n) {
+void Search::account(const CTNode& n) {
   node_heap_bytes_ += n.constraints.capacity() * sizeof(Constraint) + n.deltas.capacity() * sizeof(PathDelta) +
                       n.conflicts.capacity() * sizeof(Conflict) + 3 * 16;
 }
 
-void Solver::release_conflicts(CTNode& n) {
+void Search::release_conflicts(CTNode& n) {
   node_heap_bytes_ -= std::min(node_heap_bytes_, n.conflicts.capacity() * sizeof(Conflict));
   n.conflicts.clear();
   n.conflicts.shrink_to_fit();
 }
 
-void Solver::finish_aborted(const LLResult& r) {
+void Search::finish_aborted(const LLResult& r) {
   finish(r.out_of_memory ? Status::Memory : deadline_.cancelled() ? Status::Cancelled : Status::Timeout);
 }
 
-void Solver::finish(Status s) {
+void Search::finish(Status s) {
   stats_.status = s;
   const Phase prev_phase = phase_;
   phase_ = Phase::Done;
@@ -144,7 +144,7 @@ void Solver::finish(Status s) {
 // ---------------------------------------------------------------------------------------
 // Preprocessing and the root
 
-void Solver::step_preprocess() {
+void Search::step_preprocess() {
   const size_t k = static_cast<size_t>(inst_.agents());
   const double until = deadline_.elapsed() + 0.02;  // small batches keep step() short
   while (preprocess_next_ < k) {
@@ -175,7 +175,7 @@ void Solver::step_preprocess() {
   phase_ = Phase::Root;
 }
 
-void Solver::step_root() {
+void Search::step_root() {
   const int a = root_next_;
   CTNode& root = nodes_[0];
   const bool pp = opt_.high_level == HighLevel::PP;
@@ -226,7 +226,7 @@ void Solver::step_root() {
 // ---------------------------------------------------------------------------------------
 // The chain of applied nodes (the path table follows it)
 
-CTNode& Solver::new_node(int parent) {
+CTNode& Search::new_node(int parent) {
   nodes_.emplace_back();
   CTNode& n = nodes_.back();
   n.id = static_cast<int32_t>(nodes_.size() - 1);
@@ -238,12 +238,12 @@ CTNode& Solver::new_node(int parent) {
   return n;
 }
 
-void Solver::apply_begin(int node) {
+void Search::apply_begin(int node) {
   chain_.push_back(node);
   undo_mark_.push_back(undo_.size());
 }
 
-void Solver::apply_path(int agent, PathRef p, int lb) {
+void Search::apply_path(int agent, PathRef p, int lb) {
   undo_.push_back(Undo{agent, cur_lb_[agent], cur_path_[agent]});
   if (table_.has(agent)) table_.remove(agent);
   if (!p.empty()) table_.insert(agent, p);
@@ -251,7 +251,7 @@ void Solver::apply_path(int agent, PathRef p, int lb) {
   cur_lb_[agent] = lb;
 }
 
-void Solver::undo_top() {
+void Search::undo_top() {
   const size_t mark = undo_mark_.back();
   while (undo_.size() > mark) {
     const Undo u = undo_.back();
@@ -265,7 +265,7 @@ void Solver::undo_top() {
   undo_mark_.pop_back();
 }
 
-void Solver::move_to(int target) {
+void Search::move_to(int target) {
   if (chain_.back() == target) return;
   std::vector<int32_t> down;  // target's ancestors below the common ancestor with the chain
   int x = target;
@@ -280,7 +280,7 @@ void Solver::move_to(int target) {
   }
 }
 
-std::vector<PathRef> Solver::paths_at(int node) const {
+std::vector<PathRef> Search::paths_at(int node) const {
   std::vector<PathRef> out(inst_.agents());
   std::vector<char> seen(inst_.agents(), 0);
   for (int x = node; x >= 0; x = nodes_[x].parent)
@@ -289,7 +289,7 @@ std::vector<PathRef> Solver::paths_at(int node) const {
   return out;
 }
 
-std::vector<int32_t> Solver::lbs_at(int node) const {
+std::vector<int32_t> Search::lbs_at(int node) const {
   std::vector<int32_t> out(inst_.agents(), 0);
   std::vector<char> seen(inst_.agents(), 0);
   for (int x = node; x >= 0; x = nodes_[x].parent)
@@ -301,7 +301,7 @@ std::vector<int32_t> Solver::lbs_at(int node) const {
 // ---------------------------------------------------------------------------------------
 // Low-level calls and conflicts
 
-int Solver::build_constraints(int agent, int node, const std::vector<Constraint>* extra) {
+int Search::build_constraints(int agent, int node, const std::vector<Constraint>* extra) {
   ct_.clear();
   int key = -1;
   if (extra)
@@ -316,7 +316,7 @@ int Solver::build_constraints(int agent, int node, const std::vector<Constraint>
   return key;
 }
 
-bool Solver::plan(int agent, int node_id, bool soft, PathDelta& out) {
+bool Search::plan(int agent, int node_id, bool soft, PathDelta& out) {
   LLQuery q;
   q.agent = agent;
   q.start = inst_.starts[agent];
@@ -353,9 +353,9 @@ bool Solver::plan(int agent, int node_id, bool soft, PathDelta& out) {
   return true;
 }
 
-void Solver::detect(int a, PathRef p, std::vector<Conflict>& out) const { detect_conflicts(table_, a, p, opt_.target_reasoning, out); }
+void Search::detect(int a, PathRef p, std::vector<Conflict>& out) const { detect_conflicts(table_, a, p, opt_.target_reasoning, out); }
 
-bool Solver::violates(const Constraint& c, int agent) const {
+bool Search::violates(const Constraint& c, int agent) const {
   const PathRef p = cur_path_[agent];
   if (p.empty()) return false;
   switch (c.type) {
@@ -382,9 +382,9 @@ bool Solver::violates(const Constraint& c, int agent) const {
 // ---------------------------------------------------------------------------------------
 // The search
 
-void Solver::push(int id) { queues_.push(nodes_, id); }
+void Search::push(int id) { queues_.push(nodes_, id); }
 
-void Solver::step_search() {
+void Search::step_search() {
   Queue q = Queue::None;
   double lb = 0;
   const int id = queues_.select(nodes_, q, lb);
@@ -420,7 +420,7 @@ void Solver::step_search() {
   expand(id, q);
 }
 
-const std::vector<int32_t>* Solver::mdd_singletons(int agent, int node) {
+const std::vector<int32_t>* Search::mdd_singletons(int agent, int node) {
   const int key_node = build_constraints(agent, node, nullptr);
   const int L = cur_path_[agent].cost();
   const uint64_t key = (static_cast<uint64_t>(key_node + 1) << 24) | static_cast<uint64_t>(agent);
@@ -434,7 +434,7 @@ const std::vector<int32_t>* Solver::mdd_singletons(int agent, int node) {
   return &slot;
 }
 
-void Solver::classify(CTNode& n) {
+void Search::classify(CTNode& n) {
   // Per agent: does branching on this conflict raise its cost? Only shortest paths
   // (cost == LB) qualify; then the MDD says whether every cost-L path uses the cell.
   auto raises = [&](const Conflict& c, int agent) -> bool {
@@ -468,7 +468,7 @@ void Solver::classify(CTNode& n) {
   }
 }
 
-int Solver::generate_child(int parent, const std::vector<Constraint>& cons) {
+int Search::generate_child(int parent, const std::vector<Constraint>& cons) {
   move_to(parent);
   CTNode& c = new_node(parent);
   const CTNode& p = nodes_[parent];
@@ -521,7 +521,7 @@ int Solver::generate_child(int parent, const std::vector<Constraint>& cons) {
   return c.id;
 }
 
-bool Solver::try_bypass(int id, const std::vector<int>& children, Queue) {
+bool Search::try_bypass(int id, const std::vector<int>& children, Queue) {
   move_to(id);  // cur_lb_ = the agents' lower bounds at the expanded node
   CTNode& n = nodes_[id];
   const double w = opt_.policy.w_so;
@@ -564,7 +564,7 @@ bool Solver::try_bypass(int id, const std::vector<int>& children, Queue) {
   return false;
 }
 
-void Solver::learn(const CTNode& n, const std::vector<int>& children) {
+void Search::learn(const CTNode& n, const std::vector<int>& children) {
   const CTNode* best = nullptr;
   for (int cid : children) {
     const CTNode& c = nodes_[cid];
@@ -576,7 +576,7 @@ void Solver::learn(const CTNode& n, const std::vector<int>& children) {
   ++err_count_;
 }
 
-void Solver::expand(int id, Queue q) {
+void Search::expand(int id, Queue q) {
   move_to(id);
   CTNode& n = nodes_[id];
   if (opt_.prioritize) classify(n);

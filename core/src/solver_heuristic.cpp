@@ -6,16 +6,16 @@
 #include <algorithm>
 #include <cmath>
 
-#include "weecbs/conflict_detect.hpp"
-#include "weecbs/solver.hpp"
-#include "weecbs/vertex_cover.hpp"
+#include "conflict_detect.hpp"
+#include "search.hpp"
+#include "vertex_cover.hpp"
 
 namespace weecbs {
 namespace {
 constexpr int kSubCbsExpansions = 4;  // the reference's node limit for the two-agent CBS
 }
 
-bool Solver::compute_h(CTNode& n) {
+bool Search::compute_h(CTNode& n) {
   move_to(n.id);
   n.h_computed = true;
   if (opt_.heuristic == HeuristicKind::Zero || n.conflicts.empty()) return true;
@@ -44,7 +44,7 @@ bool Solver::compute_h(CTNode& n) {
   return true;
 }
 
-int Solver::pair_lower_bound(int a, int b, int node) {
+int Search::pair_lower_bound(int a, int b, int node) {
   const int ka = build_constraints(a, node, nullptr), kb = build_constraints(b, node, nullptr);
   const PairKey key{a, b, ka, kb};
   auto it = pair_cache_.find(key);

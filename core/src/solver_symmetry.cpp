@@ -12,11 +12,11 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "weecbs/solver.hpp"
+#include "search.hpp"
 
 namespace weecbs {
 
-int Solver::earliest_arrival(int agent, int node, int target, bool avoid_corridor) {
+int Search::earliest_arrival(int agent, int node, int target, bool avoid_corridor) {
   build_constraints(agent, node, nullptr);
   if (avoid_corridor)
     for (int c : corridor_cells_) ct_.add_vertex_range(c, 0, kInfTime);
@@ -40,7 +40,7 @@ int Solver::earliest_arrival(int agent, int node, int target, bool avoid_corrido
   return r.found ? static_cast<int>(r.path.size()) - 1 : kInfTime;
 }
 
-bool Solver::corridor_split(int node, const Conflict& c, Conflict& out, Split& split) {
+bool Search::corridor_split(int node, const Conflict& c, Conflict& out, Split& split) {
   if (c.type != ConflictType::Vertex && c.type != ConflictType::Edge) return false;
   const Grid& G = inst_.grid;
   auto degree = [&](int cell) { return G.adj_begin[cell + 1] - G.adj_begin[cell]; };
@@ -139,7 +139,7 @@ constexpr int kMaxStretch = 128;  // steps on each side of the conflict (bounds 
 constexpr size_t kMaxChecks = 8;  // candidate rectangles checked, largest first
 }  // namespace
 
-bool Solver::find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& out) {
+bool Search::find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& out) {
   using P = XY;
   const Grid& G = inst_.grid;
   const bool rm = opt_.rectangle_kind == RectangleKind::RM;
@@ -293,7 +293,7 @@ bool Solver::find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& 
 // Like the reference's RM: a barrier raises an agent's cost when all its shortest paths
 // (cost == LB) pass its entry and exit corners at the stretch's times (MDD singletons),
 // since between them every such path is an on-time staircase through R's far edge.
-Cardinality Solver::rectangle_cardinality(int node, const Conflict& c, const Rect& r) {
+Cardinality Search::rectangle_cardinality(int node, const Conflict& c, const Rect& r) {
   int raised = 0;
   const int agent[2] = {c.a1, c.a2};
   for (int i = 0; i < 2; ++i) {

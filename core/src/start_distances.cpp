@@ -1,4 +1,4 @@
-#include "weecbs/start_distances.hpp"
+#include "start_distances.hpp"
 
 #include <algorithm>
 

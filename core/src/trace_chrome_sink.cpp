@@ -7,7 +7,8 @@
 #include <vector>
 
 #include "trace_format.hpp"
-#include "weecbs/json_out.hpp"
+#include "ct_node.hpp"
+#include "json_out.hpp"
 
 namespace weecbs {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "weecbs/conflict_detect.hpp"
-#include "weecbs/path_table.hpp"
+#include "conflict_detect.hpp"
+#include "path_table.hpp"
 
 namespace weecbs {
 

@@ -1,5 +1,6 @@
 // Records a run straight into a TraceData (the viewer's in-app solve: no file round trip).
 #include "trace_format.hpp"
+#include "ct_node.hpp"
 
 namespace weecbs {
 namespace {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "trace_format.hpp"
+#include "ct_node.hpp"
 #include "trace_json_writer.hpp"
 #include "weecbs/atomic_file.hpp"
 

@@ -9,8 +9,8 @@
 
 #include "weecbs/constraint.hpp"
 #include "weecbs/conflict.hpp"
-#include "weecbs/ct_node.hpp"
-#include "weecbs/json_out.hpp"
+#include "ct_node.hpp"
+#include "json_out.hpp"
 #include "weecbs/trace_data.hpp"
 
 namespace weecbs {

@@ -1,6 +1,7 @@
 #include "weecbs/trace.hpp"
 
 #include "weecbs/solver.hpp"
+#include "ct_node.hpp"
 
 namespace weecbs {
 

@@ -1,4 +1,4 @@
-#include "weecbs/vertex_cover.hpp"
+#include "vertex_cover.hpp"
 
 #include <algorithm>
 #include <numeric>

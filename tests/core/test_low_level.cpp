@@ -6,9 +6,9 @@
 #include <set>
 
 #include "helpers.hpp"
-#include "weecbs/deadline.hpp"
-#include "weecbs/heuristic.hpp"
-#include "weecbs/low_level.hpp"
+#include "deadline.hpp"
+#include "heuristic.hpp"
+#include "low_level.hpp"
 
 using namespace weecbs;
 

@@ -4,7 +4,7 @@
 #include <random>
 
 #include "helpers.hpp"
-#include "weecbs/vertex_cover.hpp"
+#include "vertex_cover.hpp"
 
 using namespace weecbs;
 using testing::make;

@@ -2,181 +2,58 @@
 // The solver: CBS, ECBS and EECBS over one constraint tree, or prioritized planning (PP).
 // Runs to completion with solve(), or in steps (begin() then step() until it returns
 // false) so the viewer and the web page can interleave it with drawing.
+// The search state lives in core/src/search.hpp (class Search), so this header names only
+// the public types and a change inside the search recompiles nothing outside core/src.
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <functional>
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
-#include "weecbs/constraint_table.hpp"
-#include "weecbs/ct_node.hpp"
-#include "weecbs/deadline.hpp"
-#include "weecbs/heuristic.hpp"
 #include "weecbs/instance.hpp"
-#include "weecbs/low_level.hpp"
-#include "weecbs/mdd.hpp"
 #include "weecbs/observer.hpp"
 #include "weecbs/options.hpp"
-#include "weecbs/path_table.hpp"
-#include "weecbs/start_distances.hpp"
+#include "weecbs/path.hpp"
 #include "weecbs/stats.hpp"
-#include "weecbs/ct_queues.hpp"
 
 namespace weecbs {
+
+class Search;
 
 class Solver {
  public:
   Solver(const Instance& inst, const SolverOptions& opt, Observer* obs = nullptr);
+  ~Solver();
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
 
   Status solve();
   void begin();  // starts the clock; cheap
   bool step();   // one unit of work (a BFS batch, one root agent, or one CT iteration); false when done
-  bool done() const { return stats_.status != Status::Running; }
+  bool done() const;
 
-  void set_cancel_flag(const std::atomic<bool>* flag) { deadline_.set_cancel_flag(flag); }
-  void set_progress(std::function<void(const Solver&)> cb, double interval_s) { progress_ = std::move(cb), progress_interval_ = interval_s; }
+  void set_cancel_flag(const std::atomic<bool>* flag);
+  void set_progress(std::function<void(const Solver&)> cb, double interval_s);
 
-  const Instance& instance() const { return inst_; }
-  const SolverOptions& options() const { return opt_; }
-  const Stats& stats() const { return stats_; }
-  const std::deque<CTNode>& nodes() const { return nodes_; }
-  const CTNode& node(int id) const { return nodes_[id]; }
-  int solution_node() const { return solution_; }
-  double elapsed() const { return deadline_.elapsed(); }
-  const DistanceTables& distances() const { return dist_; }
+  const Instance& instance() const;
+  const SolverOptions& options() const;
+  const Stats& stats() const;
+  int solution_node() const;
+  double elapsed() const;  // seconds on the options' clock since begin()
   size_t memory_bytes() const;
 
   // Paths of every agent at a CT node (agents not planned yet are empty).
   std::vector<PathRef> paths_at(int node) const;
   std::vector<int32_t> lbs_at(int node) const;
   // Solution paths (empty when unsolved).
-  std::vector<PathRef> solution_paths() const { return solution_ >= 0 ? paths_at(solution_) : std::vector<PathRef>{}; }
+  std::vector<PathRef> solution_paths() const;
+
+  // The search itself, for the observers inside core/src (trace sinks, white-box tests).
+  const Search& search() const { return *s_; }
 
  private:
-  enum class Phase : uint8_t { Preprocess, Root, Search, Done };
-  struct Undo {
-    int32_t agent;
-    int32_t lb;
-    PathRef path;
-  };
-
-  void step_preprocess();
-  void step_root();
-  void step_search();
-  void finish(Status s);
-  void finish_aborted(const LLResult& r);  // a low-level search hit a limit
-  bool check_limits();
-
-  CTNode& new_node(int parent);
-  void apply_begin(int node);
-  void apply_path(int agent, PathRef p, int lb);
-  void undo_top();
-  void move_to(int node);
-
-  // Fills ct_ with agent's constraints at `node` plus `extra`; returns the id of the deepest
-  // node contributing a constraint that affects the agent (the MDD cache key), -1 if none.
-  int build_constraints(int agent, int node, const std::vector<Constraint>* extra);
-  // Plans `agent` for CT node `node_id` against the current path table (agent removed).
-  bool plan(int agent, int node_id, bool soft_avoidance, PathDelta& out);
-  void detect(int agent, PathRef p, std::vector<Conflict>& out) const;
-  bool violates(const Constraint& c, int agent) const;
-
-  int generate_child(int parent, const std::vector<Constraint>& cons);
-  void expand(int id, Queue q);
-  void classify(CTNode& n);
-  const std::vector<int32_t>* mdd_singletons(int agent, int node);
-  bool try_bypass(int id, const std::vector<int>& children, Queue q);
-  void learn(const CTNode& n, const std::vector<int>& children);
-  bool compute_h(CTNode& n);                  // false: the node has no solution
-  int pair_lower_bound(int a, int b, int node);  // -1: the pair has no joint solution
-  bool corridor_split(int node, const Conflict& c, Conflict& out, Split& split);
-  struct XY {  // mirrored grid coordinates in rectangle reasoning
-    int x, y;
-  };
-  struct Rect {  // a rectangle found for a vertex conflict
-    int t_in[2], t_out[2];  // per agent (0: a1, 1: a2): when its stretch is at R's entry and exit corners
-  };
-  // The rectangle for vertex conflict c (out: the rectangle conflict, split: its barrier
-  // constraints), if one is sound.
-  bool find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& out);
-  Cardinality rectangle_cardinality(int node, const Conflict& c, const Rect& r);
-  int earliest_arrival(int agent, int node, int target, bool avoid_corridor);
-  void push(int id);
-  void finish_node_stats(CTNode& n);
-  void progress_tick();
-
-  const Instance& inst_;
-  SolverOptions opt_;
-  Observer* obs_;
-  Deadline deadline_;
-  Stats stats_;
-  Phase phase_ = Phase::Preprocess;
-  size_t preprocess_next_ = 0;
-  int root_next_ = 0;
-
-  DistanceTables dist_;
-  PathStore store_;
-  std::deque<CTNode> nodes_;
-  int solution_ = -1;
-
-  // The path table reflects the chain root..chain_.back() (undo log per applied node).
-  PathTable table_;
-  std::vector<PathRef> cur_path_;
-  std::vector<int32_t> cur_lb_;
-  std::vector<int32_t> chain_;
-  std::vector<size_t> undo_mark_;
-  std::vector<Undo> undo_;
-
-  ConstraintTable ct_;
-  LowLevelSearch ll_;
-  MddBuilder mdd_;
-  std::unordered_map<uint64_t, std::vector<int32_t>> mdd_cache_;
-  size_t mdd_cache_bytes_ = 0;
-  size_t node_heap_bytes_ = 0;  // the CT nodes' own vectors (constraints, deltas, conflicts, children)
-  void account(const CTNode& n);
-  void release_conflicts(CTNode& n);
-  CTQueues queues_;
-  struct PairKey {
-    int a, b, ka, kb;
-    bool operator==(const PairKey& o) const { return a == o.a && b == o.b && ka == o.ka && kb == o.kb; }
-  };
-  struct PairHash {
-    size_t operator()(const PairKey& k) const {
-      uint64_t x = (static_cast<uint64_t>(k.a) << 32 | static_cast<uint32_t>(k.b)) * 0x9e3779b97f4a7c15ULL;
-      return static_cast<size_t>(x ^ ((static_cast<uint64_t>(k.ka) << 32 | static_cast<uint32_t>(k.kb)) * 0xc2b2ae3d27d4eb4fULL));
-    }
-  };
-  std::unordered_map<PairKey, int, PairHash> pair_cache_;  // joint lower bounds of agent pairs
-  PathTable pair_table_;                                    // the other agent's path in a two-agent CBS
-  std::vector<int32_t> corridor_cells_;
-  std::vector<uint32_t> corridor_mark_;
-  uint32_t corridor_stamp_ = 0;
-  std::vector<uint16_t> reach_h_;  // BFS distances to a corridor endpoint
-  struct RectCand {
-    int h;  // which of the conflict's agents crosses horizontally
-    int entry, exit;  // indices into rect_entries_ / rect_exits_ of that h
-    XY lo, hi;
-    int64_t area;
-  };
-  struct RectCorner {
-    XY p;
-    int t_h, t_v;  // stretch times of the two agents that make this corner
-  };
-  std::vector<RectCorner> rect_entries_, rect_exits_;
-  Split rect_scratch_;  // classification only needs to know whether a rectangle exists
-  std::vector<RectCand> rect_cands_;
-  StartDistances start_dist_;  // earliest arrivals that prove a rectangle sound
-  std::unique_ptr<GridBfs> bfs_, bfs2_;  // two for the threaded preprocessing
-  int search_id_ = 0;
-
-  double err_cost_sum_ = 0, err_dist_sum_ = 0;  // EECBS online learning of h^
-  int64_t err_count_ = 0;
-
-  std::function<void(const Solver&)> progress_;
-  double progress_interval_ = 1.0;
-  double next_progress_ = 1.0;
+  std::unique_ptr<Search> s_;
 };
 
 }  // namespace weecbs

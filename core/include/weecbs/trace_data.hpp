@@ -11,8 +11,9 @@
 
 #include "weecbs/conflict.hpp"
 #include "weecbs/constraint.hpp"
-#include "weecbs/ct_node.hpp"
 #include "weecbs/grid.hpp"
+#include "weecbs/node_status.hpp"
+#include "weecbs/observer.hpp"
 #include "weecbs/options.hpp"
 #include "weecbs/stats.hpp"
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "weecbs/heuristic.hpp"
+#include "heuristic.hpp"
 
 namespace weecbs {
 

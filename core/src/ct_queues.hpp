@@ -7,7 +7,7 @@
 #include <deque>
 #include <vector>
 
-#include "weecbs/ct_node.hpp"
+#include "ct_node.hpp"
 #include "weecbs/options.hpp"
 
 namespace weecbs {

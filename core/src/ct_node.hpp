@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "weecbs/conflict.hpp"
+#include "weecbs/node_status.hpp"
 #include "weecbs/constraint.hpp"
 #include "weecbs/observer.hpp"
 #include "weecbs/path.hpp"
@@ -15,13 +16,6 @@ struct PathDelta {
   int32_t agent = -1;
   int32_t lb = 0;  // the agent's lower bound under this node's constraints
   PathRef path;
-};
-
-enum class NodeStatus : uint8_t {
-  Open,        // generated, waiting in the queues
-  Expanded,    // split into children (or found to be the solution)
-  Infeasible,  // some agent had no path under the branch's constraints
-  Discarded,   // a child generated while its parent adopted a bypass instead
 };
 
 struct CTNode {

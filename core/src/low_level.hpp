@@ -11,10 +11,10 @@
 #include <span>
 #include <vector>
 
-#include "weecbs/constraint_table.hpp"
+#include "constraint_table.hpp"
 #include "weecbs/grid.hpp"
 #include "weecbs/observer.hpp"
-#include "weecbs/path_table.hpp"
+#include "path_table.hpp"
 #include "weecbs/policy.hpp"
 
 namespace weecbs {

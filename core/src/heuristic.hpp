@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "weecbs/big_buffer.hpp"
+#include "big_buffer.hpp"
 #include "weecbs/grid.hpp"
 
 namespace weecbs {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "weecbs/constraint_table.hpp"
+#include "constraint_table.hpp"
 #include "weecbs/grid.hpp"
 
 namespace weecbs {

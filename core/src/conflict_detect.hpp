@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "weecbs/conflict.hpp"
-#include "weecbs/path_table.hpp"
+#include "path_table.hpp"
 
 namespace weecbs {
 
