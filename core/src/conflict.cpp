@@ -43,8 +43,8 @@ bool conflict_before(const Conflict& a, const Conflict& b) {
   return a.cell1 < b.cell1;
 }
 
-Split split_conflict(const Conflict& c) {
-  Split s;
+Branches split_conflict(const Conflict& c) {
+  Branches s;
   switch (c.type) {
     case ConflictType::Vertex:
       s.branch[0] = {Constraint::vertex(c.a1, c.cell1, c.t)};

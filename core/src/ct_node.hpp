@@ -26,7 +26,7 @@ struct CTNode {
   std::vector<PathDelta> deltas;        // replanned agents (root: all agents)
   std::vector<Conflict> conflicts;      // all conflicts of the node's paths (released after expansion)
   int64_t cost = 0;  // sum of costs
-  int64_t g = 0;     // sum of the agents' lower bounds (LB)
+  int64_t lb = 0;    // LB: the sum of the agents' lower bounds (the trace's "lb")
   int32_t h = 0;     // admissible high-level heuristic
   bool h_computed = false;
   double h_hat = 0;  // EECBS's online estimate of the remaining cost
@@ -42,7 +42,7 @@ struct CTNode {
   uint32_t version = 0;    // bumps when the node is re-queued (lazy queues)
   bool in_focal = false;
 
-  double f() const { return static_cast<double>(g + h); }
+  double f() const { return static_cast<double>(lb + h); }
   double f_hat() const { return static_cast<double>(cost) + h_hat; }
 };
 

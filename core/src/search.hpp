@@ -100,7 +100,7 @@ class Search {
   void learn(const CTNode& n, const std::vector<int>& children);
   bool compute_h(CTNode& n);                  // false: the node has no solution
   int pair_lower_bound(int a, int b, int node);  // -1: the pair has no joint solution
-  bool corridor_split(int node, const Conflict& c, Conflict& out, Split& split);
+  bool corridor_split(int node, const Conflict& c, Conflict& out, Branches& split);
   struct XY {  // mirrored grid coordinates in rectangle reasoning
     int x, y;
   };
@@ -109,7 +109,7 @@ class Search {
   };
   // The rectangle for vertex conflict c (out: the rectangle conflict, split: its barrier
   // constraints), if one is sound.
-  bool find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& out);
+  bool find_rectangle(const Conflict& c, Rect& r, Branches& split, Conflict& out);
   Cardinality rectangle_cardinality(int node, const Conflict& c, const Rect& r);
   int earliest_arrival(int agent, int node, int target, bool avoid_corridor);
   void push(int id);
@@ -173,7 +173,7 @@ class Search {
     int t_h, t_v;  // stretch times of the two agents that make this corner
   };
   std::vector<RectCorner> rect_entries_, rect_exits_;
-  Split rect_scratch_;  // classification only needs to know whether a rectangle exists
+  Branches rect_scratch_;  // classification only needs to know whether a rectangle exists
   std::vector<RectCand> rect_cands_;
   StartDistances start_dist_;  // earliest arrivals that prove a rectangle sound
   std::unique_ptr<GridBfs> bfs_, bfs2_;  // two for the threaded preprocessing

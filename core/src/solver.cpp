@@ -186,7 +186,7 @@ void Search::step_root() {
   apply_path(a, d.path, d.lb);
   root.deltas.push_back(d);
   root.cost += d.path.cost();
-  root.g += d.lb;
+  root.lb += d.lb;
   if (pp) {  // later agents treat this path as obstacles, and this agent parked at its goal
     const PathRef p = d.path;
     for (int t = 0; t < p.size; ++t) {
@@ -206,9 +206,9 @@ void Search::step_root() {
   }
   if (stats_.status != Status::Running) return;
   root.h_hat = 0;
-  stats_.root_lb = root.g;
+  stats_.root_lb = root.lb;
   stats_.root_cost = root.cost;
-  stats_.lb = root.g;
+  stats_.lb = root.lb;
   stats_.hl_generated = 1;
   if (obs_) obs_->ct_generated(*this, root);
   if (pp) {
@@ -486,13 +486,13 @@ int Search::generate_child(int parent, const std::vector<Constraint>& cons) {
   replan.erase(std::unique(replan.begin(), replan.end()), replan.end());
 
   c.cost = p.cost;
-  c.g = p.g;
+  c.lb = p.lb;
   for (const Conflict& x : p.conflicts)
     if (!std::binary_search(replan.begin(), replan.end(), x.a1) && !std::binary_search(replan.begin(), replan.end(), x.a2)) c.conflicts.push_back(x);
   apply_begin(c.id);
   for (int a : replan) {
     c.cost -= cur_path_[a].cost();
-    c.g -= cur_lb_[a];
+    c.lb -= cur_lb_[a];
     apply_path(a, PathRef{}, 0);
   }
   for (int a : replan) {
@@ -510,12 +510,12 @@ int Search::generate_child(int parent, const std::vector<Constraint>& cons) {
     apply_path(a, d.path, d.lb);
     c.deltas.push_back(d);
     c.cost += d.path.cost();
-    c.g += d.lb;
+    c.lb += d.lb;
   }
   c.num_conflicts = static_cast<int32_t>(c.conflicts.size());
   c.d = count_pairs(c.conflicts);
   account(c);
-  c.h = static_cast<int32_t>(std::max<int64_t>(0, p.g + p.h - c.g));  // pathmax
+  c.h = static_cast<int32_t>(std::max<int64_t>(0, p.lb + p.h - c.lb));  // pathmax
   c.h_computed = opt_.heuristic == HeuristicKind::Zero;  // else computed when selected
   ++stats_.hl_generated;
   return c.id;
@@ -541,7 +541,7 @@ bool Search::try_bypass(int id, const std::vector<int>& children, Queue) {
     b.num_conflicts = cc.num_conflicts;
     b.d = cc.d;
     b.cost = cc.cost;
-    b.g = n.g;
+    b.lb = n.lb;
     b.h = n.h;
     b.h_computed = n.h_computed;
     b.h_hat = n.h_hat;
@@ -584,16 +584,16 @@ void Search::expand(int id, Queue q) {
   for (const Conflict& c : n.conflicts)
     if (conflict_before(c, *best)) best = &c;
   n.split = *best;
-  Split split = split_conflict(n.split);
+  Branches split = split_conflict(n.split);
   if (opt_.corridor_reasoning) {
     Conflict corridor;
-    Split cs;
+    Branches cs;
     if (corridor_split(id, n.split, corridor, cs)) n.split = corridor, split = cs;
     if (stats_.status != Status::Running) return;
   }
   if (opt_.rectangle_reasoning && (n.split.type == ConflictType::Vertex || n.split.type == ConflictType::Rectangle)) {
     Conflict rect;
-    Split rs;
+    Branches rs;
     Rect r;
     if (find_rectangle(n.split, r, rs, rect)) n.split = rect, split = rs;
     else if (n.split.type == ConflictType::Rectangle) n.split.type = ConflictType::Vertex, split = split_conflict(n.split);

@@ -116,7 +116,7 @@ int Search::pair_lower_bound(int a, int b, int node) {
       result = cur.f();
       break;
     }
-    const Split split = split_conflict(c);
+    const Branches split = split_conflict(c);
     for (const auto& branch : split.branch) {
       Sub child = cur;
       child.cons.insert(child.cons.end(), branch.begin(), branch.end());

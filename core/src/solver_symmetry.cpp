@@ -40,7 +40,7 @@ int Search::earliest_arrival(int agent, int node, int target, bool avoid_corrido
   return r.found ? static_cast<int>(r.path.size()) - 1 : kInfTime;
 }
 
-bool Search::corridor_split(int node, const Conflict& c, Conflict& out, Split& split) {
+bool Search::corridor_split(int node, const Conflict& c, Conflict& out, Branches& split) {
   if (c.type != ConflictType::Vertex && c.type != ConflictType::Edge) return false;
   const Grid& G = inst_.grid;
   auto degree = [&](int cell) { return G.adj_begin[cell + 1] - G.adj_begin[cell]; };
@@ -139,7 +139,7 @@ constexpr int kMaxStretch = 128;  // steps on each side of the conflict (bounds 
 constexpr size_t kMaxChecks = 8;  // candidate rectangles checked, largest first
 }  // namespace
 
-bool Search::find_rectangle(const Conflict& c, Rect& r, Split& split, Conflict& out) {
+bool Search::find_rectangle(const Conflict& c, Rect& r, Branches& split, Conflict& out) {
   using P = XY;
   const Grid& G = inst_.grid;
   const bool rm = opt_.rectangle_kind == RectangleKind::RM;

@@ -38,7 +38,7 @@ class ChromeSink : public TraceSink {
   void expand(const CTNode& n, Queue q, int order, const Conflict& c, double t_us) override {
     close_expansion(t_us);
     ev("B", t_us).raw(",\"cat\":\"ct\",\"name\":\"expand #").num(order).raw("\",\"args\":{\"node\":").num(n.id).raw(",\"queue\":").str(to_string(q));
-    j_.raw(",\"cost\":").num(n.cost).raw(",\"lb\":").num(n.g).raw(",\"d\":").num(n.d).raw(",\"conflict\":\"").raw(describe(c)).raw("\"}}");
+    j_.raw(",\"cost\":").num(n.cost).raw(",\"lb\":").num(n.lb).raw(",\"d\":").num(n.d).raw(",\"conflict\":\"").raw(describe(c)).raw("\"}}");
     open_expansion_ = true;
     ev("C", t_us).raw(",\"name\":\"LB\",\"args\":{\"LB\":").num(solver_->stats().lb).raw(",\"node cost\":").num(n.cost).raw("}}");
   }

@@ -32,7 +32,7 @@ class DataSink : public TraceSink {
     t.status = n.status;
     t.is_bypass = n.is_bypass;
     t.cost = n.cost;
-    t.lb = n.g;
+    t.lb = n.lb;
     t.h = n.h;
     t.h_hat = n.h_hat;
     t.d = n.d;

@@ -35,7 +35,7 @@ class JsonSink : public TraceSink {
     w_->header(trace_format::instance_json(s.instance()).dump(), trace_format::params_json(s.options(), o).dump());
   }
   void node(const Solver&, const CTNode& n) override {
-    TraceNodeView v{n.id, n.parent, n.depth, n.status, n.is_bypass, n.cost, n.g, n.h, n.h_hat, n.d, n.num_conflicts, n.constraints, {}};
+    TraceNodeView v{n.id, n.parent, n.depth, n.status, n.is_bypass, n.cost, n.lb, n.h, n.h_hat, n.d, n.num_conflicts, n.constraints, {}};
     for (const PathDelta& d : n.deltas) v.deltas.push_back({d.agent, d.lb, d.path.span()});
     w_->node(v);
   }

@@ -34,10 +34,10 @@ bool conflict_before(const Conflict& a, const Conflict& b);
 
 // The constraints of the two branches of a split (a branch may constrain several agents
 // through a LengthMax constraint; the solver finds whom to replan).
-struct Split {
+struct Branches {
   std::vector<Constraint> branch[2];
 };
-Split split_conflict(const Conflict& c);
+Branches split_conflict(const Conflict& c);
 
 // Number of distinct conflicting agent pairs.
 int count_pairs(const std::vector<Conflict>& conflicts);

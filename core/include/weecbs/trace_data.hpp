@@ -38,7 +38,7 @@ struct TraceNode {
   bool is_solution = false;
   Queue chosen_from = Queue::None;
   int32_t expansion = -1;
-  int64_t cost = 0, lb = 0;  // lb = g, the sum of the agents' lower bounds
+  int64_t cost = 0, lb = 0;  // lb: the sum of the agents' lower bounds (CTNode::lb)
   int32_t h = 0;
   double h_hat = 0;
   int32_t d = 0, num_conflicts = 0;
