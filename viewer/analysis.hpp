@@ -20,6 +20,7 @@ enum class Panel : int { Replay, Work, Sweep, Compare, Breakpoints };
 inline constexpr int kPanels = 5;
 const char* panel_name(Panel p);                          // "replay", "work", ...
 bool parse_panel(const std::string& name, Panel& out);
+std::string panel_names();                                // "replay, work, sweep, compare, breakpoints"
 
 struct AnalysisState {
   bool show = false;

@@ -61,6 +61,12 @@ bool parse_panel(const std::string& name, Panel& out) {
   return false;
 }
 
+std::string panel_names() {
+  std::string s;
+  for (int i = 0; i < kPanels; ++i) s += (i ? ", " : "") + std::string(kPanelNames[i]);
+  return s;
+}
+
 void App::open_panel(Panel p) {
   AnalysisState& A = state_.analysis;
   if (!A.show) state_.relayout = true;  // the map and the tree make room

@@ -1,5 +1,6 @@
 #include "options.hpp"
 
+#include "analysis.hpp"
 #include "model/solver_flags.hpp"
 #include "model/sweep.hpp"
 
@@ -25,37 +26,20 @@ bool parse_double(const std::string& s, double& out) {
   return end == s.c_str() + s.size() && std::isfinite(out);
 }
 
-bool solver_flag_takes_value(const std::string& f) {
-  static const char* const k[] = {"-m", "--map", "-a", "--scen", "-k", "--agents", "-t", "--time-limit", "-w", "--suboptimality",
-                                  "--high-level", "--low-level", "--r", "--wh", "--lb", "--seed", "--node-limit", "--memory-limit",
-                                  "--trace-pops", "--trace-max-events", "--heuristic"};
-  for (const char* x : k)
-    if (f == x) return true;
-  return false;
-}
-
-bool solver_flag_is_switch(const std::string& f) {
-  // --no-* switch improvements off (the CLI adds them as reasoning grows)
-  return f == "--target-conflicts" || (f.rfind("--no-", 0) == 0 && f.size() > 5);
-}
-
 }  // namespace
 
 std::string usage() {
   return "usage: weecbs-viewer [FILE] [--map M --scen S --agents K solver flags...] [--select-node N] [--time T]\n"
          "                     [--screenshot OUT.png --frames N]\n"
          "  FILE              a trace (.json), or an instance (.scen; its .map is found next to it)\n"
-         "  solver flags      as weecbs takes them: --map M --scen S --agents K --high-level cbs|ecbs|eecbs|pp\n"
-         "                    --low-level focal|wf|wo --suboptimality W --r R|inf --wh WH --lb naive|improved\n"
-         "                    --target-conflicts --no-prioritize --no-bypass --no-target --no-corridor\n"
-         "                    --heuristic zero|cg|dg|wdg --time-limit T\n"
-         "                    --node-limit N --seed N --trace-pops N; given, the viewer solves at start\n"
+         "  solver flags      as weecbs takes them (weecbs --help); given, the viewer solves at start:\n" +
+         solver_flags_summary("                    ", 100) +
          "  --screenshot OUT  write a PNG of the window after --frames frames, then quit\n"
          "  --frames N        quit after N frames (default 5 with --screenshot)\n"
          "  --select-node N   select CT node N at start\n"
          "  --time T          show timestep T at start\n"
          "  --print-state     print the app state (JSON) to stdout at exit\n"
-         "  --panel P         open an analysis panel: replay, work, sweep, compare, breakpoints\n"
+         "  --panel P         open an analysis panel: " + panel_names() + "\n"
          "  --select-search N select low-level search N (and its CT node); --pop P its pop P (default: the last)\n"
          "  --sweep-r LIST    r sweep of the first run, e.g. inf,16,8,4,2 (--sweep-wh LIST: w_h values, default 4;\n"
          "                    --sweep-no-baseline: no EECBS row; --sweep-csv OUT.csv: write the table at the end)\n"
@@ -110,10 +94,8 @@ ParseResult parse_options(const std::vector<std::string>& args) {
       r.options.time = t;
     } else if (flag == "--panel") {
       auto v = value();
-      static const char* const names[] = {"replay", "work", "sweep", "compare", "breakpoints"};
-      bool known = false;
-      for (const char* n : names) known = known || (v && *v == n);
-      if (!known) return fail("--panel needs one of replay, work, sweep, compare, breakpoints");
+      Panel p{};
+      if (!v || !parse_panel(*v, p)) return fail("--panel needs one of " + panel_names());
       r.options.panel = *v;
     } else if (flag == "--sweep-r" || flag == "--sweep-wh") {
       auto v = value();
@@ -139,9 +121,9 @@ ParseResult parse_options(const std::vector<std::string>& args) {
       long long n = 0;
       if (!v || !parse_int(*v, n) || n < 0) return fail("--pop needs a pop index >= 0");
       r.options.pop = n;
-    } else if (solver_flag_takes_value(flag) || solver_flag_is_switch(flag)) {
+    } else if (const SolverFlag* sf = find_solver_flag(flag)) {
       r.options.solver_flags.push_back(flag);
-      if (solver_flag_takes_value(flag)) {
+      if (sf->kind != FlagValue::None) {
         auto v = value();
         if (!v) return fail(flag + " needs a value");
         r.options.solver_flags.push_back(*v);

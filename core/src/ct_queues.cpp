@@ -51,6 +51,7 @@ void CTQueues::push(std::deque<CTNode>& nodes, int id) {
       heap_push(rest_, Entry{cost, d, f, n.id, n.version});
       break;
     case HighLevel::EECBS:
+    case HighLevel::CBSPP:  // reset() maps it to EECBS
       heap_push(cleanup_, Entry{f, d, cost, n.id, n.version});
       heap_push(open_, Entry{fh, d, cost, n.id, n.version});
       heap_push(rest_, Entry{fh, d, cost, n.id, n.version});

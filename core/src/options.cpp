@@ -13,6 +13,7 @@ const char* to_string(HighLevel h) {
     case HighLevel::ECBS: return "ecbs";
     case HighLevel::EECBS: return "eecbs";
     case HighLevel::PP: return "pp";
+    case HighLevel::CBSPP: return "cbspp";
   }
   return "?";
 }
@@ -22,6 +23,7 @@ bool parse_high_level(const std::string& s, HighLevel& out) {
   if (s == "ecbs") return out = HighLevel::ECBS, true;
   if (s == "eecbs") return out = HighLevel::EECBS, true;
   if (s == "pp") return out = HighLevel::PP, true;
+  if (s == "cbspp") return out = HighLevel::CBSPP, true;
   return false;
 }
 
@@ -49,6 +51,14 @@ bool parse_rectangle(const std::string& s, RectangleKind& out) {
   return false;
 }
 
+const char* to_string(SolverClock c) { return c == SolverClock::Cpu ? "cpu" : "wall"; }
+
+bool parse_clock(const std::string& s, SolverClock& out) {
+  for (SolverClock c : {SolverClock::Wall, SolverClock::Cpu})
+    if (s == to_string(c)) return out = c, true;
+  return false;
+}
+
 const char* to_string(Queue q) {
   switch (q) {
     case Queue::None: return "none";
@@ -72,10 +82,27 @@ const char* to_string(Status s) {
   return "?";
 }
 
+SolverOptions effective_options(const SolverOptions& o) {
+  SolverOptions e = o;
+  if (e.high_level == HighLevel::CBS) e.policy.w_so = 1.0;  // CBS is the optimal special case
+  if (e.high_level == HighLevel::PP) {
+    // Prioritized planning: weighted A* (w_f = 1, OPEN by g + w_h * h) against hard constraints.
+    e.policy.kind = LowLevelKind::WO;
+    e.policy.w_so = e.policy.w_h;
+    e.policy.lb = LBMode::Naive;
+  }
+  if (e.high_level == HighLevel::CBSPP) {  // WO-EECBS with a huge w_so: the root is (weighted) PP
+    e.policy.kind = LowLevelKind::WO;
+    e.policy.w_so = 10000;
+  }
+  return e;
+}
+
 std::string check_options(const SolverOptions& o) {
   Policy p = o.policy;
   if (o.high_level == HighLevel::CBS) p.w_so = 1.0;  // the solver runs CBS with w_so = 1
   if (o.high_level == HighLevel::PP) p.kind = LowLevelKind::WF;  // PP uses w_h only
+  if (o.high_level == HighLevel::CBSPP) p = effective_options(o).policy;
   std::string problem = check_policy(p);
   if (!problem.empty()) return o.high_level == HighLevel::CBS && p.kind == LowLevelKind::WO ? problem + " (cbs runs with w_so = 1)" : problem;
   if (!(o.time_limit > 0)) return "time limit must be a positive number of seconds";

@@ -13,14 +13,8 @@ namespace {
 constexpr double kEps = 1e-9;
 }
 
-Search::Search(const Instance& inst, const SolverOptions& opt, Observer* obs) : inst_(inst), opt_(opt), obs_(obs) {
-  if (opt_.high_level == HighLevel::CBS) opt_.policy.w_so = 1.0;  // CBS is the optimal special case
-  if (opt_.high_level == HighLevel::PP) {
-    // Prioritized planning: weighted A* (w_f = 1, OPEN by g + w_h * h) against hard constraints.
-    opt_.policy.kind = LowLevelKind::WO;
-    opt_.policy.w_so = opt_.policy.w_h;
-    opt_.policy.lb = LBMode::Naive;
-  }
+Search::Search(const Instance& inst, const SolverOptions& opt, Observer* obs) : inst_(inst), opt_(effective_options(opt)), obs_(obs) {
+  deadline_.set_clock(opt_.clock);
 #ifdef WEECBS_NO_HOOKS
   obs_ = nullptr;
 #endif
@@ -396,7 +390,7 @@ void Search::step_search() {
   CTNode& n = nodes_[id];
   // h is computed lazily when a node is selected (EECBS: only from CLEANUP, else its
   // pathmax value stands); a node whose f rose goes back to the queues.
-  if (!n.h_computed && (opt_.high_level != HighLevel::EECBS || q == Queue::Cleanup)) {
+  if (!n.h_computed && (!uses_eecbs(opt_.high_level) || q == Queue::Cleanup)) {
     const int old_h = n.h;
     if (!compute_h(n)) {
       n.status = NodeStatus::Infeasible;
@@ -620,7 +614,7 @@ void Search::expand(int id, Queue q) {
   }
   const bool may_bypass = opt_.bypass && opt_.high_level != HighLevel::CBS && q != Queue::Cleanup;
   if (!(may_bypass && try_bypass(id, children, q))) {
-    if (opt_.high_level == HighLevel::EECBS) learn(n, children);
+    if (uses_eecbs(opt_.high_level)) learn(n, children);
     const double avg_d = err_count_ ? err_dist_sum_ / static_cast<double>(err_count_) : 0;
     const double avg_c = err_count_ ? err_cost_sum_ / static_cast<double>(err_count_) : 0;
     const double per_conflict = std::max(0.0, avg_c / std::max(1.0 - avg_d, 0.01));

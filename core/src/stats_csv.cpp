@@ -22,7 +22,7 @@ std::string stats_csv_header() {
   return "map,scen,agents,high_level,low_level,suboptimality,r,wh,lb_mode,target_conflicts,prioritize,bypass,target_reasoning,seed,time_limit,"
          "status,runtime_s,preprocess_s,cost,lb,root_lb,root_cost,hl_expanded,hl_generated,ll_calls,ll_expanded,ll_generated,"
          "bypasses,cardinal,semi,non,target_splits,from_cleanup,from_open,from_focal,heuristic,corridor,rectangle,corridor_splits,"
-         "rectangle_splits,heuristic_ll_calls,heuristic_ll_expanded,ll_time_s,rectangle_kind";
+         "rectangle_splits,heuristic_ll_calls,heuristic_ll_expanded,ll_time_s,rectangle_kind,clock";
 }
 
 std::string stats_csv_row(const Instance& inst, const SolverOptions& o, const Stats& s) {
@@ -39,7 +39,7 @@ std::string stats_csv_row(const std::string& map, const std::string& scen, int a
     << s.ll_calls << "," << s.ll_expanded << "," << s.ll_generated << "," << s.bypasses << "," << s.cardinal << "," << s.semi << ","
     << s.non << "," << s.target_splits << "," << s.from_cleanup << "," << s.from_open << "," << s.from_focal << "," << to_string(o.heuristic)
     << "," << o.corridor_reasoning << "," << o.rectangle_reasoning << "," << s.corridor_splits << "," << s.rectangle_splits << ","
-    << s.heuristic_ll_calls << "," << s.heuristic_ll_expanded << "," << num(s.ll_time_s) << "," << to_string(o.rectangle_kind);
+    << s.heuristic_ll_calls << "," << s.heuristic_ll_expanded << "," << num(s.ll_time_s) << "," << to_string(o.rectangle_kind) << "," << to_string(o.clock);
   return r.str();
 }
 

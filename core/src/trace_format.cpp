@@ -48,7 +48,7 @@ json params_json(const SolverOptions& o, const TraceOptions& t) {
               {"prioritize", o.prioritize}, {"bypass", o.bypass}, {"target_reasoning", o.target_reasoning},
               {"corridor_reasoning", o.corridor_reasoning}, {"rectangle_reasoning", o.rectangle_reasoning},
               {"rectangle_kind", to_string(o.rectangle_kind)}, {"heuristic", to_string(o.heuristic)},
-              {"seed", o.seed}, {"time_limit", o.time_limit}, {"node_limit", o.node_limit}, {"memory_limit_mb", o.memory_limit_mb},
+              {"seed", o.seed}, {"time_limit", o.time_limit}, {"clock", to_string(o.clock)}, {"node_limit", o.node_limit}, {"memory_limit_mb", o.memory_limit_mb},
               {"trace_pops", t.max_pops_per_search}, {"trace_max_events", t.max_events}};
 }
 

@@ -351,6 +351,8 @@ class Reader : public nlohmann::json_sax<json> {
     if (!parse_rectangle(rect, o.rectangle_kind)) fail(file_, "params", "unknown rectangle_kind '" + rect + "'");
     o.seed = get<uint64_t>(p, "seed", "params");
     o.time_limit = get_real(p, "time_limit", "params");
+    const std::string clock = opt(p, "clock", std::string("wall"), "params");  // older traces: wall
+    if (!parse_clock(clock, o.clock)) fail(file_, "params", "unknown clock '" + clock + "'");
     d_.params.heuristic = opt(p, "heuristic", std::string("zero"), "params");
     if (!parse_heuristic(d_.params.heuristic, o.heuristic)) fail(file_, "params", "unknown heuristic '" + d_.params.heuristic + "'");
     d_.params.trace_pops = opt(p, "trace_pops", -1LL, "params");

@@ -1,4 +1,5 @@
 #include "options.hpp"
+#include "weecbs/solver_flags.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -30,4 +31,23 @@ TEST_CASE("options: errors", "[options]") {
   CHECK_FALSE(parse_options({"--time", "nan"}).ok());
   CHECK_FALSE(parse_options({"a", "b"}).ok());
   CHECK(parse_options({"-h"}).options.help);
+}
+
+TEST_CASE("options: every solver flag of weecbs is a viewer flag, listed in its usage", "[options]") {
+  const std::string help = weecbs::viewer::usage();
+  for (const weecbs::SolverFlag& f : weecbs::solver_flags()) {
+    INFO(f.name);
+    std::vector<std::string> args{"maps/rectangle-room.scen", f.name};
+    if (f.kind != weecbs::FlagValue::None) args.push_back(f.kind == weecbs::FlagValue::Integer ? "5" : f.kind == weecbs::FlagValue::Number ? "1.5" : "x");
+    const auto r = parse_options(args);
+    // Choice values need a real choice: the error must then name the flag's value, not an unknown option.
+    CHECK(r.error.find("unknown option") == std::string::npos);
+    CHECK(help.find(f.name) != std::string::npos);
+  }
+  auto r = parse_options({"maps/rectangle-room.scen", "--rectangle", "sg"});
+  REQUIRE(r.ok());
+  CHECK(r.options.solver_flags == std::vector<std::string>{"--rectangle", "sg"});
+  CHECK(parse_options({"--memory-limit", "64", "--clock", "cpu"}).ok());
+  CHECK(parse_options({"--panel", "compare"}).ok());
+  CHECK(parse_options({"--panel", "nope"}).error == "--panel needs one of replay, work, sweep, compare, breakpoints");
 }

@@ -3,6 +3,7 @@
 // solver is internal to core/src):
 //   Instance, load_instance        a MovingAI map + scen           weecbs/instance.hpp, grid.hpp
 //   SolverOptions, Policy          what configures a solve         weecbs/options.hpp, policy.hpp
+//   SolverFlags, solver_flags()    the flags that set the options  weecbs/solver_flags.hpp
 //   Solver                         solve() or begin() + step()     weecbs/solver.hpp
 //   Stats, Status                  what a solve reports            weecbs/stats.hpp, stats_csv.hpp
 //   Observer                       the solver's events             weecbs/observer.hpp
@@ -16,12 +17,14 @@
 #include "weecbs/grid.hpp"
 #include "weecbs/instance.hpp"
 #include "weecbs/node_status.hpp"
+#include "weecbs/numbers.hpp"
 #include "weecbs/observer.hpp"
 #include "weecbs/options.hpp"
 #include "weecbs/path.hpp"
 #include "weecbs/paths_io.hpp"
 #include "weecbs/policy.hpp"
 #include "weecbs/solver.hpp"
+#include "weecbs/solver_flags.hpp"
 #include "weecbs/stats.hpp"
 #include "weecbs/stats_csv.hpp"
 #include "weecbs/trace.hpp"

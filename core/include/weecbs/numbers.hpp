@@ -1,0 +1,17 @@
+#pragma once
+// Number text, one home: parsing of flag and file values, and the %g text that the CSV, the
+// trace, the flags and the viewer print.
+#include <string>
+#include <string_view>
+
+namespace weecbs {
+
+// Whole-string parses: no leading or trailing junk, no overflow, finite (unless allow_inf
+// and the text is inf, infinity or Inf).
+bool parse_number(std::string_view s, double& out, bool allow_inf = false);
+bool parse_integer(std::string_view s, long long& out);
+
+// Shortest %g text of v ("inf" for infinity, "1.5", "10000").
+std::string num_text(double v);
+
+}  // namespace weecbs
