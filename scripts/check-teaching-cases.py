@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Runs every suggested run of the bundled teaching cases (maps/*.runs, not gen-*) with the CLI,
+"""Runs every suggested run of the bundled teaching cases (maps/*.presets, not gen-*) with the CLI,
 each with --trace, and prints what the trace shows as a Markdown table: the numbers
 maps/README.md quotes. tests/viewer/test_teaching_cases.cpp checks the same claims in ctest.
 
@@ -48,8 +48,8 @@ def main():
     print('| case | run | status | cost / LB | CT nodes | root split | bypass | infeasible | range / length constraints | LL calls / expanded |')
     print('| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |')
     ok = True
-    for runs in sorted(f for f in os.listdir(a.maps) if f.endswith('.runs') and not f.startswith('gen-')):
-        name = runs[:-5]
+    for runs in sorted(f for f in os.listdir(a.maps) if f.endswith('.presets') and not f.startswith('gen-')):
+        name = runs[:-8]
         scen = os.path.join(a.maps, name + '.scen')
         with open(scen) as f:
             k = sum(1 for line in f if line.strip() and not line.startswith('version'))

@@ -48,7 +48,7 @@ add_library(weecbs_viewer_platform STATIC
   platform/headless.cpp
   platform/image.cpp
   platform/layout.cpp
-  platform/run.cpp
+  platform/main_loop.cpp
   platform/screenshot.cpp
   platform/settings.cpp
   platform/texture.cpp

@@ -2,7 +2,7 @@
 #include "app.hpp"
 #include "app_link.hpp"
 #include "options.hpp"
-#include "platform/run.hpp"
+#include "platform/main_loop.hpp"
 
 #include <cstdio>
 #include <string>
@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  platform::RunConfig config;
+  platform::WindowConfig config;
   config.screenshot = parsed.options.screenshot;
   config.frames = parsed.options.frames;
 
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   hooks.command = [app](const std::string& c) { return viewer::app_command(*app, c); };
   hooks.open_link = [app](const std::string& link) { return viewer::open_share_link(*app, link); };
   hooks.share_link = [app] { return viewer::share_link_of(*app); };
-  int code = platform::run(config, std::move(hooks));
+  int code = platform::main_loop(config, std::move(hooks));
   // scripted runs (--frames) fail on a file that could not be opened or solved: exit 2 as weecbs does
   if (code == 0 && parsed.options.frames && !app->state().error.empty()) code = 2;
   if (parsed.options.print_state) std::printf("%s\n", app->state_json().c_str());

@@ -1,4 +1,4 @@
-// Opening: file kinds, finding a scen's map, the .runs presets, the recent list, CLI solver
+// Opening: file kinds, finding a scen's map, the .presets files, the recent list, CLI solver
 // flags parsed by the CLI's parser.
 #include "fixtures.hpp"
 #include "model/bundled.hpp"
@@ -101,7 +101,7 @@ TEST_CASE("open: every bundled instance has its map, rows and valid presets", "[
 
 TEST_CASE("open: a bad preset line is reported, not fatal", "[open]") {
   ::mkdir("viewer-open-test", 0755);
-  write("viewer-open-test/x.runs", "# about x\n# more\ngood: --high-level cbs\nbad: --r minus\n");
+  write("viewer-open-test/x.presets", "# about x\n# more\ngood: --high-level cbs\nbad: --r minus\n");
   std::string desc;
   auto p = read_presets("viewer-open-test/x.scen", &desc);
   REQUIRE(p.size() == 2);

@@ -26,7 +26,7 @@ std::string bundled_dir() {
 
 std::vector<Preset> read_presets(const std::string& scen_path, std::string* description) {
   std::vector<Preset> out;
-  std::ifstream in(join_path(dir_of(scen_path), stem_of(scen_path) + ".runs"), std::ios::binary);
+  std::ifstream in(join_path(dir_of(scen_path), stem_of(scen_path) + ".presets"), std::ios::binary);
   std::string line;
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -69,7 +69,7 @@ std::vector<BundledInstance> list_bundled(const std::string& dir) {
     out.push_back(std::move(b));
   }
   closedir(d);
-  // teaching cases (with a .runs file) first, then by name
+  // teaching cases (with a .presets file) first, then by name
   std::sort(out.begin(), out.end(), [](const BundledInstance& a, const BundledInstance& b) {
     const bool ga = a.name.rfind("gen-", 0) == 0, gb = b.name.rfind("gen-", 0) == 0;
     return ga != gb ? gb : a.name < b.name;

@@ -1,4 +1,4 @@
-// The instances shipped in maps/: each X.scen with its map, and X.runs, the suggested runs:
+// The instances shipped in maps/: each X.scen with its map, and X.presets, the suggested runs:
 //   # description lines
 //   label: solver flags as the CLI takes them
 #pragma once
@@ -14,7 +14,7 @@ struct Preset {
   std::string label;
   std::string flags;
   SolverFlags parsed;
-  std::string error;  // bad flags in the .runs file (shown, never fatal)
+  std::string error;  // bad flags in the .presets file (shown, never fatal)
 };
 
 struct BundledInstance {
@@ -28,7 +28,7 @@ struct BundledInstance {
 // the web), else ./maps.
 std::string bundled_dir();
 std::vector<BundledInstance> list_bundled(const std::string& dir);
-// The presets of any scen (X.runs next to X.scen); empty when there is no such file.
+// The presets of any scen (X.presets next to X.scen); empty when there is no such file.
 std::vector<Preset> read_presets(const std::string& scen_path, std::string* description = nullptr);
 
 }  // namespace weecbs::viewer

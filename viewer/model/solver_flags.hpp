@@ -1,6 +1,6 @@
 // Solver parameters as the `weecbs` CLI spells them (--high-level ecbs -w 1.5 --r inf ...):
 // the core's one flag table (weecbs/solver_flags.hpp: SolverFlags, parse_solver_flags,
-// flags_text), so the viewer, the CLI and the .runs files agree.
+// flags_text), so the viewer, the CLI and the .presets files agree.
 #pragma once
 
 #include "weecbs/solver_flags.hpp"

@@ -2,7 +2,7 @@
 
 #include "frame_stats.hpp"
 #include "layout.hpp"
-#include "run.hpp"
+#include "main_loop.hpp"
 
 #include <stdexcept>
 #include <string>

@@ -19,7 +19,7 @@ namespace weecbs::viewer {
 struct SolveForm {
   std::string map_path, scen_path;  // the instance to solve (files)
   int rows = 0;                     // agents in the scen
-  std::string description;          // from the bundled .runs file
+  std::string description;          // from the bundled .presets file
   std::vector<Preset> presets;      // suggested runs for this instance
   bool use_run = false;             // solve the active run's instance instead (e.g. a loaded trace)
   int agents = 2;

@@ -8,7 +8,7 @@
 
 namespace weecbs::platform {
 
-struct RunConfig {
+struct WindowConfig {
   std::string title = "weecbs viewer";
   int width = 1280;   // logical pixels; on the web the canvas CSS size wins
   int height = 800;
@@ -22,6 +22,6 @@ Host host();
 // Opens the window and runs `hooks` every frame. Native: returns the exit code when the window
 // closes (1 if the window or the requested screenshot failed). Web: never returns; hooks and
 // everything they capture must live on the heap or in statics.
-int run(const RunConfig& config, Hooks hooks);
+int main_loop(const WindowConfig& config, Hooks hooks);
 
 }  // namespace weecbs::platform

@@ -1,4 +1,4 @@
-#include "run.hpp"
+#include "main_loop.hpp"
 
 #include "files.hpp"
 #include "frame_stats.hpp"
@@ -42,7 +42,7 @@ namespace weecbs::platform {
 namespace {
 
 struct Loop {
-  RunConfig config;
+  WindowConfig config;
   Hooks hooks;
   Window window;
   long long frames = 0;
@@ -177,7 +177,7 @@ Host host() {
   return h;
 }
 
-int run(const RunConfig& config, Hooks hooks) {
+int main_loop(const WindowConfig& config, Hooks hooks) {
   Loop& l = loop();
   l.config = config;
   l.hooks = std::move(hooks);
