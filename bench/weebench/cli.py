@@ -4,18 +4,33 @@ import json
 import os
 import sys
 
-from . import collect, engine, gnu_parallel, paths, slurm, sweep as S, tasks as T
+from . import collect, engine, gnu_parallel, paths, slurm, solvers, sweep as S, tasks as T
 
 
 def _common(p):
     p.add_argument("--data", default=None, help="folder with maps/, scen-random/, scen-even/ "
                    "(default $WEECBS_BENCH_DIR or ../shared/mapf-bench)")
     p.add_argument("--solver", default=None, help="weecbs binary (default build/core/weecbs)")
+    p.add_argument("--kind", choices=solvers.KINDS, help="run every setting with this solver kind (default: each "
+                   "setting's solver_kind, weecbs unless given)")
+    p.add_argument("--reference", default=None, help="binary of solver kind eecbs-ref (the authors' EECBS; "
+                   "default $WEECBS_REFERENCE)")
+    p.add_argument("--reference-w", default=None, help="binary of solver kind w-eecbs-ref (the authors' W-EECBS "
+                   "branch; default $WEECBS_REFERENCE_W)")
 
 
 def _load(args, path):
     data = args.data or paths.default_data()
-    return S.load(path, data), data, args.solver or paths.default_solver()
+    return S.load(path, data, kind=args.kind), data, args.solver or paths.default_solver()
+
+
+def _refs(args):
+    return {"reference": args.reference or paths.default_reference("eecbs-ref"),
+            "reference_w": args.reference_w or paths.default_reference("w-eecbs-ref")}
+
+
+def _uses_weecbs(sw):
+    return any(c.setting.params["solver_kind"] == "weecbs" for c in sw.chains)
 
 
 def _check_solver(solver):
@@ -27,12 +42,13 @@ def cmd_run(args):
     rc = 0
     for sw_path in args.sweep:
         sw, data, solver = _load(args, sw_path)
-        _check_solver(solver)
+        if _uses_weecbs(sw):
+            _check_solver(solver)
         # several sweeps share --out as a parent folder, one subfolder each
         out = os.path.join(args.out, sw.name) if args.out and len(args.sweep) > 1 else args.out
         out = out or os.path.join("out", "bench", sw.name)
         csv_path = os.path.join(out, "results.csv")
-        ctx = engine.Context(solver, data, paths.solver_commit(solver), "local", args.retry_errors)
+        ctx = engine.Context(solver, data, paths.solver_commit(solver), "local", args.retry_errors, **_refs(args))
         try:
             n, left = engine.run(sw, csv_path, ctx, args.jobs, label=sw.name, quiet=args.quiet)
         except KeyboardInterrupt:
@@ -50,7 +66,7 @@ def cmd_list(args):
               f"(table {sw.table}{', paper ' + sw.paper if sw.paper else ''})")
         if args.verbose:
             for c in sw.chains:
-                print(f"  {c.key}: agents {list(c.levels)} scens {list(c.scens)} stop below {c.stop_below}")
+                print(f"  {c.key}: agents {list(c.levels)} scens {list(c.scens)} stop: {c.stop_text}")
     return 0
 
 
@@ -59,7 +75,7 @@ def cmd_slurm(args):
     out = args.out or os.path.join("out", "bench", sw.name)
     n = T.n_tasks_for(sw, args.tasks, args.chains_per_task)
     path = slurm.write_script(sw, out, solver, data, n, args.partition, args.time, args.mem, args.max_parallel,
-                              args.sbatch or ())
+                              args.sbatch or (), refs=_refs(args))
     print(f"wrote {path} ({n} array tasks over {len(sw.chains)} chains)\n"
           f"submit: sbatch {path}\nthen:   {sys.argv[0]} collect {out}")
     return 0
@@ -69,7 +85,7 @@ def cmd_parallel(args):
     sw, data, solver = _load(args, args.sweep)
     out = args.out or os.path.join("out", "bench", sw.name)
     n = T.n_tasks_for(sw, args.tasks, args.chains_per_task)
-    path = gnu_parallel.write_script(sw, out, solver, data, n, args.jobs, args.sshloginfile)
+    path = gnu_parallel.write_script(sw, out, solver, data, n, args.jobs, args.sshloginfile, refs=_refs(args))
     print(f"wrote {path} ({n} tasks)\nrun:  bash {path}\nthen: {sys.argv[0]} collect {out}")
     return 0
 
@@ -78,10 +94,11 @@ def cmd_task(args):
     with open(os.path.join(args.jobdir, "job.json")) as f:
         job = json.load(f)
     sw = S.parse(job["sweep"], job["data"])
-    _check_solver(job["solver"])
+    if _uses_weecbs(sw):
+        _check_solver(job["solver"])
     mine = T.chains_of_task(sw, args.task_id, int(job["tasks"]))
     ctx = engine.Context(job["solver"], job["data"], paths.solver_commit(job["solver"]), job.get("engine", "task"),
-                         args.retry_errors)
+                         args.retry_errors, job.get("reference", ""), job.get("reference_w", ""))
     csv_path = T.task_csv(args.jobdir, args.task_id)
     try:
         n, left = engine.run(engine.subset(sw, mine), csv_path, ctx, 1, label=f"task {args.task_id}", quiet=True)
@@ -106,6 +123,46 @@ def cmd_report(args):
     from . import report
     path = report.write(args.csv, args.out, preamble=args.preamble, title=args.title, plots_on=not args.no_plots)
     print(f"wrote {path}")
+    return 0
+
+
+def cmd_verify(args):
+    from . import verify
+    refs = _refs(args)
+    binaries = {"weecbs": args.solver or paths.default_solver(), "eecbs-ref": refs["reference"],
+                "w-eecbs-ref": refs["reference_w"]}
+    n, bad = verify.verify(args.csv, binaries, args.data or paths.default_data(), args.sample,
+                           log=(lambda *a: None) if args.quiet else print)
+    for line in bad:
+        print(f"MISMATCH {line}", file=sys.stderr)
+    print(f"verify: {n} solved rows rerun, {n - len(bad)} the same, {len(bad)} differ")
+    return 1 if bad else 0
+
+
+def cmd_core(args):
+    from . import core
+    out = args.out or os.path.join("out", "bench", "core", "results.csv")
+    if not args.report_only:
+        solver = args.solver or paths.default_solver()
+        _check_solver(solver)
+        refs = _refs(args)
+        ctx = engine.Context(solver, args.data or paths.default_data(), paths.solver_commit(solver), "core",
+                             args.retry_errors, refs["reference"], refs["reference_w"])
+        try:
+            rows = core.run(ctx, out, args.time_limit, args.quick, args.filter or "",
+                            log=(lambda *a: None) if args.quiet else print)
+        except KeyboardInterrupt:
+            print(f"bench: interrupted; rerun the same command to resume ({out})", file=sys.stderr)
+            return 130
+    else:
+        from . import csvlog
+        rows = [r for r in csvlog.read_rows(out) if r.get("table") == "core"]
+    if not rows:
+        raise ValueError(f"no core rows in {out}")
+    if args.md:
+        print(f"wrote {core.write_md(rows, args.md)}")
+    else:
+        print(core.markdown(rows))
     return 0
 
 
@@ -166,6 +223,27 @@ def main(argv=None):
     p.add_argument("--title", default="Benchmark results")
     p.add_argument("--no-plots", action="store_true")
     p.set_defaults(fn=cmd_report)
+
+    p = sub.add_parser("verify", help="rerun a sample of solved rows; check CT / LL expansions and cost are the same")
+    p.add_argument("csv", nargs="+")
+    p.add_argument("--sample", type=int, help="rerun this many solved rows (a fixed random sample; default all)")
+    p.add_argument("--quiet", action="store_true")
+    _common(p)
+    p.set_defaults(fn=cmd_verify)
+
+    p = sub.add_parser("core", help="the core benchmark beside the authors' code (--reference / --reference-w), "
+                       "alternating, one process at a time")
+    p.add_argument("--out", help="run CSV (default out/bench/core/results.csv; resumes)")
+    p.add_argument("--md", help="write the table into this Markdown file between its markers "
+                   "(docs/results/core-bench.md); default: print it")
+    p.add_argument("--time-limit", type=float, default=60.0)
+    p.add_argument("--quick", action="store_true", help="only the small instances")
+    p.add_argument("--filter", help="only maps whose name contains this")
+    p.add_argument("--report-only", action="store_true", help="no runs: the table from --out's rows")
+    p.add_argument("--retry-errors", action="store_true")
+    p.add_argument("--quiet", action="store_true")
+    _common(p)
+    p.set_defaults(fn=cmd_core)
 
     args = ap.parse_args(argv)
     try:

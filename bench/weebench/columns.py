@@ -2,7 +2,11 @@
 
 # Which sweep / setting / baseline a row belongs to, and how it was run.
 BENCH = ["run_id", "sweep", "table", "paper", "setting", "axes", "is_baseline", "baseline", "scen_kind", "scen_index",
-         "memory_limit_mb", "exit_code", "wall_s", "engine", "host", "commit", "finished_at", "error"]
+         "memory_limit_mb", "exit_code", "wall_s", "engine", "host", "commit", "finished_at", "error",
+         # which solver ran (solvers.KINDS), its exact flags (all but map, scen, agents and output files,
+         # so a row can be rerun), the clock of runtime_s (cpu: process CPU seconds; wall), the process's
+         # user + system CPU seconds (wait4) and the 1-minute load average when the run started
+         "solver_kind", "flags", "clock", "cpu_s", "load_avg"]
 
 # The solver's --stats columns (core/src/stats_csv.cpp) at the time of writing. Columns the solver
 # adds later are kept in `extra` as name=value;..., so old CSVs and new solvers stay compatible.

@@ -8,7 +8,7 @@ import dataclasses
 import os
 import signal
 
-from . import csvlog, protocol, runner
+from . import csvlog, paths, protocol, runner, solvers
 from .columns import FAILED_RUN
 from .progress import Progress
 
@@ -20,6 +20,27 @@ class Context:
     commit: str = ""
     engine: str = "local"
     retry_errors: bool = False
+    reference: str = ""      # eecbs-ref binary (the authors' EECBS, main)
+    reference_w: str = ""    # w-eecbs-ref binary (the authors' W-EECBS branch)
+    _commits: dict = dataclasses.field(default_factory=dict)
+
+    def kind_of(self, run):
+        return run.setting.params.get("solver_kind", "weecbs")
+
+    def binary(self, kind):
+        return solvers.binary_for(kind, self)
+
+    def commit_of(self, kind):
+        if kind == "weecbs":
+            return self.commit
+        if kind not in self._commits:
+            self._commits[kind] = paths.reference_commit(self.binary(kind))
+        return self._commits[kind]
+
+    def check(self, sweep):
+        """Fails early (ValueError) if a solver kind the sweep needs has no binary."""
+        for c in sweep.chains:
+            self.binary(c.setting.params.get("solver_kind", "weecbs"))
 
 
 def finished_rows(csv_path, retry_errors=False):
@@ -45,6 +66,7 @@ def _on_term(signum, frame):
 
 def run(sweep, csv_path, ctx, workers=1, label=None, quiet=False):
     """Runs every pending run of sweep; returns (runs done now, runs still open: 0 when complete)."""
+    ctx.check(sweep)
     log = csvlog.RunLog(csv_path)
     done = finished_rows(csv_path, ctx.retry_errors)
     tmp = os.path.join(os.path.dirname(os.path.abspath(csv_path)), ".tmp")
@@ -60,7 +82,9 @@ def run(sweep, csv_path, ctx, workers=1, label=None, quiet=False):
                 if len(running) >= workers:
                     break
                 if r.run_id not in busy:
-                    f = ex.submit(runner.execute, r, ctx.solver, ctx.data_dir, tmp, ctx.engine, ctx.commit, sweep.paper)
+                    k = ctx.kind_of(r)
+                    f = ex.submit(runner.execute, r, ctx.binary(k), ctx.data_dir, tmp, ctx.engine, ctx.commit_of(k),
+                                  sweep.paper, None, k)
                     running[f] = r
                     busy.add(r.run_id)
             if prog:

@@ -6,8 +6,8 @@ from .atomic import write_atomic
 from . import tasks as T
 
 
-def write_script(sweep, jobdir, solver, data_dir, n_tasks, jobs=1, sshloginfile=None):
-    T.freeze(sweep, jobdir, n_tasks, solver, data_dir, "parallel")
+def write_script(sweep, jobdir, solver, data_dir, n_tasks, jobs=1, sshloginfile=None, refs=None):
+    T.freeze(sweep, jobdir, n_tasks, solver, data_dir, "parallel", refs)
     jobdir = os.path.abspath(jobdir)
     remote = f" --sshloginfile {shlex.quote(os.path.abspath(sshloginfile))} --workdir ..." if sshloginfile else ""
     lines = ["#!/bin/bash",

@@ -20,7 +20,12 @@ DEFAULTS = {
     "time_limit": 60.0,
     "memory_limit_mb": 0,  # 0: no limit passed to the solver
     "node_limit": 0,       # 0: none
+    "solver_kind": "weecbs",  # weecbs, eecbs-ref or w-eecbs-ref (the authors' code; solvers.py)
 }
+
+# Parameters added after run ids were first made: left out of a run id while at their default,
+# so the ids of older sweeps stay the same.
+ID_OPTIONAL = {"solver_kind": "weecbs"}
 
 CHOICES = {
     "high_level": ("cbs", "ecbs", "eecbs", "pp", "cbspp"),
@@ -28,6 +33,7 @@ CHOICES = {
     "lb": ("naive", "improved"),
     "rectangle": ("off", "sg", "rm"),
     "heuristic": ("zero", "cg", "dg", "wdg"),
+    "solver_kind": ("weecbs", "eecbs-ref", "w-eecbs-ref"),
 }
 
 

@@ -36,3 +36,27 @@ def solver_commit(solver):
     except (OSError, subprocess.SubprocessError):
         return ""
     return head + ("+dirty" if head and dirty else "")
+
+
+def reference_commit(binary):
+    """The commit of a reference build: <binary>.commit, else git HEAD of the checkout the binary
+    was built in (a folder above it, outside this repository), else ""."""
+    stamp = binary + ".commit"
+    if os.path.exists(stamp):
+        with open(stamp) as f:
+            return f.read().strip()
+    d = os.path.dirname(os.path.abspath(binary))
+    for _ in range(3):
+        if os.path.isdir(os.path.join(d, ".git")) and not d.startswith(REPO):
+            try:
+                return subprocess.run(["git", "-C", d, "rev-parse", "HEAD"], capture_output=True, text=True,
+                                      timeout=10).stdout.strip()
+            except (OSError, subprocess.SubprocessError):
+                return ""
+        d = os.path.dirname(d)
+    return ""
+
+
+def default_reference(kind):
+    """$WEECBS_REFERENCE (eecbs-ref) or $WEECBS_REFERENCE_W (w-eecbs-ref), else ""."""
+    return os.environ.get("WEECBS_REFERENCE_W" if kind == "w-eecbs-ref" else "WEECBS_REFERENCE", "")

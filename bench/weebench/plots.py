@@ -141,7 +141,7 @@ def llcall_vs_ct(rows, path, title):
         if not St.is_solved(r) or not int(r["ll_calls"] or 0):
             continue
         xs, ys = pts[(r["setting"], G.target_of(r))]
-        xs.append(int(r["hl_generated"]) + int(r["bypasses"]))
+        xs.append(St.ct_nodes(r))
         ys.append(int(r["ll_expanded"]) / int(r["ll_calls"]))
     if not pts:
         return False
@@ -157,6 +157,77 @@ def llcall_vs_ct(rows, path, title):
     ax.set_title(title, fontsize=10)
     ax.legend(fontsize=7)
     fig.tight_layout()
+    _save(fig, path)
+    plt.close(fig)
+    return True
+
+
+def metric_vs_agents(rows, path, title, metric, ylabel, logy=True):
+    """Per map: mean of metric(row) over the solved runs at each agent count, one line per
+    setting and axis values (the paper's Fig 2: cardinal conflicts and symmetry reasoning used;
+    Fig 5: CT nodes)."""
+    plt = _plt()
+    maps = G.maps_in_order(rows)
+    if not maps:
+        return False
+    nr, nc = _grid(len(maps))
+    fig, axs = plt.subplots(nr, nc, figsize=(4 * nc, 3.2 * nr), squeeze=False)
+    colors = _colors({(r["setting"], G.other_axes(r["axes"]), G.target_of(r)) for r in rows})
+    any_pts = False
+    for ax, m in zip(axs.flat, maps):
+        lines = defaultdict(lambda: defaultdict(list))
+        for r in rows:
+            if G.map_name(r) == m and St.is_solved(r):
+                lines[(r["setting"], G.other_axes(r["axes"]), G.target_of(r))][int(r["agents"])].append(metric(r))
+        for (s, ax_key, tgt), series in sorted(lines.items()):
+            xs = sorted(series)
+            ys = [sum(series[x]) / len(series[x]) for x in xs]
+            any_pts = True
+            ax.plot(xs, [max(y, 0.5) if logy else y for y in ys], marker="o", ms=3, ls="-" if tgt else "--",
+                    color=colors[(s, ax_key, tgt)], label=_line_label(s, ax_key) + (" target" if tgt else ""))
+        if logy:
+            ax.set_yscale("log")
+        ax.set_title(m, fontsize=9)
+        ax.set_xlabel("agents", fontsize=8)
+        ax.set_ylabel(ylabel, fontsize=8)
+        ax.tick_params(labelsize=7)
+    if not any_pts:
+        plt.close(fig)
+        return False
+    return _finish_map_grid(plt, fig, axs, len(maps), nr, nc, path,
+                            title + " (mean over solved scens; solid: target conflicts counted, dashed: not)")
+
+
+def grid_heatmap(cells, r_values, wh_values, path, title):
+    """The paper's Fig 4 as heatmaps: per map, the median speedup at each (r, w_h) of the grid.
+    cells: map -> {(r, wh): median speedup}. If r, not w_h, drives performance, the colours
+    change down a column (r) and hardly along a row (w_h)."""
+    plt = _plt()
+    import matplotlib.colors as mcolors
+    maps = list(cells)
+    if not maps or len(r_values) < 2 or len(wh_values) < 2:
+        return False
+    nr, nc = _grid(len(maps))
+    fig, axs = plt.subplots(nr, nc, figsize=(3.6 * nc, 3.2 * nr), squeeze=False)
+    vals = [v for m in maps for v in cells[m].values() if v == v and v > 0]
+    lo, hi = (min(vals), max(vals)) if vals else (0.5, 2)
+    norm = mcolors.LogNorm(vmin=min(lo, 0.99), vmax=max(hi, 1.01))
+    for ax, m in zip(axs.flat, maps):
+        z = [[cells[m].get((r, wh), math.nan) for wh in wh_values] for r in r_values]
+        im = ax.imshow(z, cmap="RdYlGn", norm=norm, aspect="auto")
+        for i, row in enumerate(z):
+            for j, v in enumerate(row):
+                if v == v:
+                    ax.text(j, i, f"{v:.2g}", ha="center", va="center", fontsize=7)
+        ax.set_xticks(range(len(wh_values)), [f"{w:g}" for w in wh_values], fontsize=7)
+        ax.set_yticks(range(len(r_values)), [f"{r:g}" for r in r_values], fontsize=7)
+        ax.set_xlabel("w_h", fontsize=8)
+        ax.set_ylabel("r", fontsize=8)
+        ax.set_title(m, fontsize=9)
+    for ax in list(axs.flat)[len(maps):]:
+        ax.axis("off")
+    fig.colorbar(im, ax=axs.ravel().tolist(), shrink=0.8, label="median speedup")
+    fig.suptitle(title, fontsize=10)
     _save(fig, path)
     plt.close(fig)
     return True

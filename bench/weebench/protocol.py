@@ -1,5 +1,6 @@
-"""The paper's protocol: raise the agent count level by level, stop a chain once a level
-has fewer than `stop_below` of its scens solved ("stop when under half solve").
+"""The paper's protocol: raise the agent count level by level, stop a chain once every scen
+of a level failed ("methods terminate on a map once they fail all 5 seeds"); or, with a
+`stop_below` fraction (stop_rule = "half"), once fewer than that share of a level solved.
 
 Pure functions of the finished rows, so a resumed run makes the same decisions.
 """
@@ -19,7 +20,7 @@ def solved(row):
 
 def chain_state(sweep, chain, done):
     """done: run_id -> row of finished runs. Levels open in order; a level opens only when the
-    previous one is complete and at least stop_below of it solved."""
+    previous one is complete and passed the stop rule."""
     for i, level in enumerate(chain.levels):
         runs = sweep.runs(chain, level)
         rows = [done.get(r.run_id) for r in runs]
@@ -27,7 +28,8 @@ def chain_state(sweep, chain, done):
         if todo:
             later = sum(len(chain.scens) for _ in chain.levels[i + 1:])
             return ChainState(todo, False, len(todo) + later)
-        if sum(solved(row) for row in rows) < chain.stop_below * len(runs):
+        n_ok = sum(solved(row) for row in rows)
+        if (n_ok == 0) if chain.stop_below is None else (n_ok < chain.stop_below * len(runs)):
             return ChainState([], True, 0)
     return ChainState([], True, 0)
 

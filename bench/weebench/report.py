@@ -33,14 +33,16 @@ def speedup_section(rows, name):
                     continue
                 c = St.compare(arows, s, base, axes=arows[0]["axes"])
                 cpu = St.compare(arows, s, base, axes=arows[0]["axes"], clock=St.cpu_time)
+                srch = St.compare(arows, s, base, axes=arows[0]["axes"], clock=St.search_time)
                 sample = next(r for r in arows if r["setting"] == s)
                 ref = PV.speedup_ref(paper, tgt, sample)
                 body.append([s, ax_key.replace(";", ", ") or "-", F.num(c["max"]), F.num(c["median"]),
                              F.num(c["geomean"]), F.pct(c["faster"]), f"{c['solved']}/{c['base_solved']}",
-                             F.num(c["cost_ratio"]), F.num(cpu["median"]) if cpu else "-"] +
+                             F.num(c["cost_ratio"]), F.num(srch["median"]) if srch else "-",
+                             F.num(cpu["median"]) if cpu else "-"] +
                             ([F.num(ref[0]), F.num(ref[1]), f"{ref[2]}%", f"{ref[3]}/{ref[4]}"] if ref else ["-"] * 4))
         out.append(F.table(["method", "axes", "max", "median", "geo mean", "% faster", "# solved vs baseline",
-                            "cost / baseline", "median by CPU time", "paper max", "paper median", "paper % faster", "paper solved"], body))
+                            "cost / baseline", "median w/o preprocessing", "median by process CPU", "paper max", "paper median", "paper % faster", "paper solved"], body))
         out.append("")
         out += per_map_table(trows)
         out += work_table(trows)
@@ -134,6 +136,72 @@ def success_section(rows, name):
 SECTIONS = {"speedup": speedup_section, "llstats": llstats_section, "success": success_section}
 
 
+def _floats(rows, col):
+    return sorted({float(r[col]) for r in rows if r.get(col) not in (None, "")})
+
+
+def grid_cells(rows):
+    """Fig 4: (r, w_h) grids of median speedup per map, or None when the sweep's method
+    settings do not span at least 2 r and 2 w_h values. Returns (cells, r values, w_h values)."""
+    meth = [r for r in rows if r["is_baseline"] != "1" and r.get("baseline")]
+    rs, whs = _floats(meth, "r"), _floats(meth, "wh")
+    if len(rs) < 2 or len(whs) < 2:
+        return None
+    cells = {}
+    for m in G.maps_in_order(rows):
+        mrows = [r for r in rows if G.map_name(r) == m]
+        for s in G.settings_in_order([r for r in mrows if r in meth or r["is_baseline"] != "1"]):
+            srows = [r for r in mrows if r["setting"] == s and r["is_baseline"] != "1"]
+            if not srows:
+                continue
+            c = St.compare(mrows, s, srows[0]["baseline"], axes=srows[0]["axes"])
+            cells.setdefault(m, {})[(float(srows[0]["r"]), float(srows[0]["wh"]))] = c["median"]
+    return cells, rs, whs
+
+
+def grid_section(rows):
+    g = grid_cells(rows)
+    if not g:
+        return []
+    cells, rs, whs = g
+    out = ["Median speedup over the (r, w_h) grid (the paper's Fig 4: if r drives performance, values "
+           "change down a column and little along a row), per map:", ""]
+    for m, c in cells.items():
+        out += [f"{m}:", "", F.table(["r \\ w_h"] + [F.num(w) for w in whs],
+                                      [[F.num(r)] + [F.num(c.get((r, w))) for w in whs] for r in rs]), ""]
+    return out
+
+
+def timing_note(rows):
+    """What every table of a sweep rests on: solver kinds and commits, dates, clock, load, and
+    the runs that got under 90% of a CPU (their times are not clean)."""
+    kinds = G.by(rows, lambda r: r.get("solver_kind") or "weecbs")
+    who = "; ".join(f"{k} commit {', '.join(sorted({r['commit'][:12] for r in kr if r.get('commit')})) or 'unknown'}"
+                    for k, kr in kinds.items())
+    dates = sorted(r["finished_at"] for r in rows if r.get("finished_at"))
+    clocks = sorted({r.get("clock") or "wall (old row)" for r in rows})
+    loads = [float(r["load_avg"]) for r in rows if r.get("load_avg")]
+    out = [f"Solver: {who}. Runs finished {dates[0][:16]} to {dates[-1][:16]} UTC." if dates else f"Solver: {who}.",
+           f"Clock of runtime_s: {', '.join(clocks)}." +
+           (f" Load average at the starts: median {St.median(loads):.2f}, max {max(loads):.2f}." if loads else "")]
+    timed = [(St.cpu_share(r), r) for r in rows if float(r.get("wall_s") or 0) >= 1.0]
+    timed = [(sh, r) for sh, r in timed if sh is not None]
+    low = sorted([(sh, r) for sh, r in timed if sh < St.LOW_CPU_SHARE], key=lambda x: x[0])
+    if timed:
+        out.append(f"CPU share (cpu_s / wall_s) of the {len(timed)} runs over 1 s: median "
+                   f"{F.pct(St.median([sh for sh, _ in timed]))}; **{len(low)} under {F.pct(St.LOW_CPU_SHARE)}**"
+                   + (" (their times are not clean):" if low else "."))
+        for sh, r in low[:10]:
+            out.append(f"  - {G.map_name(r)} scen {r['scen_index']} k {r['agents']} {r['setting']}"
+                       f"{' [' + r['axes'] + ']' if r['axes'] else ''}: {F.pct(sh)} ({r['cpu_s'] or St.cpu_time(r)} s CPU "
+                       f"in {r['wall_s']} s, {r['status']})")
+        if len(low) > 10:
+            out.append(f"  - and {len(low) - 10} more")
+    elif rows and not any(r.get("cpu_s") or St.extra(r).get("cpu_s") for r in rows):
+        out.append("CPU time was not recorded for these runs.")
+    return ["\n".join(out[:2]), ""] + (["\n".join(out[2:]), ""] if out[2:] else [])
+
+
 def overview(rows_by_sweep):
     body = []
     for name, rows in rows_by_sweep.items():
@@ -182,7 +250,9 @@ def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on
     for name, srows in by_sweep.items():
         kind = srows[0]["table"]
         md += [f"## {titles.get(name, name)}" + (f" (`{name}`)" if name in titles else ""), ""]
+        md += timing_note(srows)
         md += SECTIONS.get(kind, speedup_section)(srows, name)
+        md += grid_section(srows)
         if plots_on:
             figs = []
             if kind == "speedup" and PL.speedup_vs_agents(srows, os.path.join(out_dir, f"{_slug(name)}-speedup.png"),
@@ -194,6 +264,18 @@ def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on
             if kind in ("llstats", "speedup") and PL.llcall_vs_ct(
                     srows, os.path.join(out_dir, f"{_slug(name)}-llcall.png"), f"{name}: LL nodes per call vs CT nodes"):
                 figs.append((f"{_slug(name)}-llcall.png", "low-level nodes per call against CT nodes + bypasses"))
+            g = grid_cells(srows) if kind == "speedup" else None
+            if g and PL.grid_heatmap(g[0], g[1], g[2], os.path.join(out_dir, f"{_slug(name)}-grid.png"),
+                                     f"{name}: median speedup over r x w_h"):
+                figs.append((f"{_slug(name)}-grid.png", "median speedup over the r x w_h grid (Fig 4)"))
+            if len({r["lb_mode"] for r in srows if r["low_level"] == "wo"}) > 1 and PL.metric_vs_agents(
+                    srows, os.path.join(out_dir, f"{_slug(name)}-reasoning.png"),
+                    f"{name}: cardinal conflicts + symmetry reasoning used", St.reasoning_used, "cardinal + symmetry"):
+                figs.append((f"{_slug(name)}-reasoning.png", "cardinal conflicts and symmetry reasoning used, naive vs "
+                             "improved LB (Fig 2)"))
+            if kind == "success" and PL.metric_vs_agents(srows, os.path.join(out_dir, f"{_slug(name)}-ctnodes.png"),
+                                                         f"{name}: CT nodes", St.ct_nodes, "CT nodes + bypasses"):
+                figs.append((f"{_slug(name)}-ctnodes.png", "CT nodes against agents (Fig 5)"))
             md += [f"![{name}: {cap}]({fn})" for fn, cap in figs] + [""]
     path = os.path.join(out_dir, "README.md")
     write_atomic(path, "\n".join(md) + "\n")

@@ -1,5 +1,4 @@
 """Runs one solver invocation and turns it into a run-CSV row (or None: interrupted, retry)."""
-import csv
 import os
 import signal
 import socket
@@ -7,7 +6,7 @@ import subprocess
 import threading
 import time
 
-from . import params as P
+from . import params as P, solvers
 from .columns import SOLVER
 
 # Signals that mean "somebody stopped the bench", not "the solver failed": no row, retry later.
@@ -34,20 +33,16 @@ def kill_all():
                 pass
 
 
-def command(solver, data_dir, run, stats_file):
-    p = run.setting.params
-    return [solver, "--map", os.path.join(data_dir, "maps", run.map + ".map"),
-            "--scen", os.path.join(data_dir, f"scen-{run.scen_kind}", run.scen_file),
-            "--agents", str(run.agents), "--quiet", "--stats", stats_file] + P.solver_args(p)
+def instance_paths(data_dir, run):
+    return (os.path.join(data_dir, "maps", run.map + ".map"),
+            os.path.join(data_dir, f"scen-{run.scen_kind}", run.scen_file))
 
 
-def _read_stats(path):
-    try:
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-    except FileNotFoundError:
-        return None
-    return rows[-1] if rows else None
+def command(solver, data_dir, run, stats_file, kind="weecbs", clock_flag=True):
+    """The solver's argv for run, and its flags alone (the row's `flags` column)."""
+    fl = solvers.flags(kind, run.setting.params, clock_flag)
+    m, sc = instance_paths(data_dir, run)
+    return solvers.command(kind, solver, m, sc, run.agents, stats_file, fl), fl
 
 
 def base_row(run, engine, commit, paper=""):
@@ -99,39 +94,56 @@ def _run_measured(argv, wall_cap, prefix):
     return proc.returncode, hung.is_set(), ru.ru_utime + ru.ru_stime, ru.ru_maxrss, out, err
 
 
-def execute(run, solver, data_dir, tmp_dir, engine="local", commit="", paper="", grace=None):
-    """Runs the solver; returns the row. Raises Interrupted when the solver was stopped from outside."""
+def _load():
+    try:
+        return f"{os.getloadavg()[0]:.2f}"
+    except OSError:
+        return ""
+
+
+def execute(run, solver, data_dir, tmp_dir, engine="local", commit="", paper="", grace=None, kind=None):
+    """Runs the solver (kind: the setting's solver_kind unless given; solver: that kind's binary);
+    returns the row. Raises Interrupted when the solver was stopped from outside."""
+    kind = kind or run.setting.params.get("solver_kind", "weecbs")
     os.makedirs(tmp_dir, exist_ok=True)
     stats = os.path.join(tmp_dir, f"{run.run_id}.{os.getpid()}.csv")
     if os.path.exists(stats):
         os.unlink(stats)
     limit = run.setting.params["time_limit"]
     wall_cap = grace if grace is not None else limit * 1.5 + 30  # the solver stops itself; this catches a hang
+    if kind != "weecbs":
+        wall_cap += 60  # the authors' limit leaves out preprocessing (seconds on the big maps)
     row = base_row(run, engine, commit, paper)
+    cpu_clock = kind != "weecbs" or solvers.supports_clock(solver)
+    argv, fl = command(solver, data_dir, run, stats, kind, cpu_clock)
+    row.update({"solver_kind": kind, "flags": solvers.shell(fl), "clock": "cpu" if cpu_clock else "wall",
+                "load_avg": _load()})
     t0 = time.monotonic()
-    rc, timed_out, cpu_s, rss_kb, out, err = _run_measured(command(solver, data_dir, run, stats), wall_cap,
+    rc, timed_out, cpu_s, rss_kb, out, err = _run_measured(argv, wall_cap,
                                                            os.path.join(tmp_dir, f"{run.run_id}.{os.getpid()}"))
     wall = time.monotonic() - t0
     if not timed_out and rc < 0 and -rc in _INTERRUPTS:
         raise Interrupted(f"solver stopped by signal {-rc}")
-    solver_row = _read_stats(stats)
+    solver_row = solvers.read_csv_last(stats)
     if os.path.exists(stats):
         os.unlink(stats)
     if solver_row and solver_row.get("status") == "cancelled":
         raise Interrupted("solver cancelled")
-    row.update({"exit_code": str(rc), "wall_s": f"{wall:.3f}", "finished_at": time.strftime("%Y-%m-%dT%H:%M:%S")})
-    if solver_row and rc in (0, 3):
+    row.update({"exit_code": str(rc), "wall_s": f"{wall:.3f}", "cpu_s": f"{cpu_s:.3f}",
+                "finished_at": time.strftime("%Y-%m-%dT%H:%M:%S")})
+    if solver_row and solvers.exit_ok(kind, rc):
         extra = []
+        if kind != "weecbs":
+            solver_row, extra = solvers.ref_row(solver_row, limit)
         for k, v in solver_row.items():
             if k in SOLVER:
                 row[k] = v
             elif k is not None:
                 extra.append(f"{k}={v}")
-        # The solver's own clock is wall time; on a shared machine CPU time tells contention apart.
-        extra += [f"cpu_s={cpu_s:.3f}", f"maxrss_mb={rss_kb / 1024:.1f}"]
+        extra += [f"maxrss_mb={rss_kb / 1024:.1f}"]
         row["extra"] = ";".join(extra)
     else:
-        row["status"] = ("wall_timeout" if timed_out else "bad_input" if rc == 2
+        row["status"] = ("wall_timeout" if timed_out else "bad_input" if rc == 2 and kind == "weecbs"
                          else "crash" if rc < 0 else "error")
         row["runtime_s"] = f"{wall:.6g}"
         row["error"] = " ".join((err or out or "").strip().split())[-300:]

@@ -6,8 +6,8 @@ from . import tasks as T
 
 
 def write_script(sweep, jobdir, solver, data_dir, n_tasks, partition=None, time_min=None, mem_mb=None,
-                 max_parallel=None, extra=()):
-    T.freeze(sweep, jobdir, n_tasks, solver, data_dir, "slurm")
+                 max_parallel=None, extra=(), refs=None):
+    T.freeze(sweep, jobdir, n_tasks, solver, data_dir, "slurm", refs)
     jobdir = os.path.abspath(jobdir)
     limit = max(float(c.setting.params["time_limit"]) for c in sweep.chains) if sweep.chains else 60
     if time_min is None:

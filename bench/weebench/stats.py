@@ -32,8 +32,14 @@ def is_solved(row):
 
 
 def runtime(row):
-    """The solver's own runtime (wall clock, preprocessing included), as the paper measures."""
+    """The solver's own runtime, preprocessing included (its `clock` column says which clock:
+    cpu = process CPU seconds, wall on rows of solvers without --clock)."""
     return max(MIN_TIME, float(row["runtime_s"]))
+
+
+def search_time(row):
+    """The runtime without preprocessing (the heuristic tables), as the authors' code reports it."""
+    return max(MIN_TIME, float(row["runtime_s"]) - float(row.get("preprocess_s") or 0))
 
 
 def extra(row):
@@ -41,10 +47,31 @@ def extra(row):
 
 
 def cpu_time(row):
-    """The solver process's user + system CPU seconds, measured by the bench (None if not
-    recorded); on a loaded machine it is the fairer clock."""
-    v = extra(row).get("cpu_s")
+    """The solver process's user + system CPU seconds, measured by the bench with wait4 (None if
+    not recorded); it includes reading the instance."""
+    v = row.get("cpu_s") or extra(row).get("cpu_s")
     return max(MIN_TIME, float(v)) if v not in (None, "") else None
+
+
+def cpu_share(row):
+    """cpu_s / wall_s of the solver process: under 1 when it waited for a core (a loaded
+    machine) or for the disk; None if not recorded."""
+    c, w = cpu_time(row), float(row.get("wall_s") or 0)
+    return c / w if c is not None and w > 0.05 else None
+
+
+LOW_CPU_SHARE = 0.9  # runs below this share of a CPU are flagged in the report
+
+
+def ct_nodes(row):
+    """The paper's "CT nodes + bypasses": ours counts a bypass as a generated CT node already
+    (it enters the queues in place of the discarded children), so it is hl_generated; the
+    authors' code adopts a bypass in place without pushing a node, so there it is
+    #high-level generated + #adopt bypasses."""
+    n = int(row.get("hl_generated") or 0)
+    if row.get("solver_kind", "weecbs") not in ("", "weecbs"):
+        n += int(row.get("bypasses") or 0)
+    return n
 
 
 def instance(row):
@@ -98,7 +125,7 @@ def compare(rows, method, baseline, axes=None, clock=runtime):
 
 def work(rows, setting, group):
     """Table 4 numbers for one setting over the rows of one group (map, agents, axes), means over
-    the scens: total LL nodes (expanded), CT nodes + bypasses (generated + bypasses), LL nodes per
+    the scens: total LL nodes (expanded), CT nodes + bypasses (ct_nodes), LL nodes per
     low-level call (total LL nodes / total calls), mean runtime, solved count."""
     sel = [r for r in rows if r["setting"] == setting and group(r)]
     if not sel:
@@ -106,7 +133,7 @@ def work(rows, setting, group):
     n = len(sel)
     ll = sum(int(r["ll_expanded"] or 0) for r in sel)
     calls = sum(int(r["ll_calls"] or 0) for r in sel)
-    ct = sum(int(r["hl_generated"] or 0) + int(r["bypasses"] or 0) for r in sel)
+    ct = sum(ct_nodes(r) for r in sel)
     return {"n": n, "ll_nodes": ll / n, "ct_nodes": ct / n, "ll_per_call": ll / calls if calls else math.nan,
             "runtime": sum(runtime(r) for r in sel) / n, "solved": sum(is_solved(r) for r in sel)}
 
@@ -133,11 +160,18 @@ def work_ratios(rows, method, baseline, axes=None):
         if b is None:
             continue
         lm, lb = int(r["ll_expanded"] or 0), int(b["ll_expanded"] or 0)
-        cm = int(r["hl_generated"] or 0) + int(r["bypasses"] or 0)
-        cb = int(b["hl_generated"] or 0) + int(b["bypasses"] or 0)
+        cm, cb = ct_nodes(r), ct_nodes(b)
         km, kb = int(r["ll_calls"] or 0), int(b["ll_calls"] or 0)
         if lm and lb and cm and cb and km and kb:
             ll.append(lm / lb)
             ct.append(cm / cb)
             per.append((lm / km) / (lb / kb))
     return {"n": len(ll), "ll_nodes": median(ll), "ct_nodes": median(ct), "ll_per_call": median(per)}
+
+
+def reasoning_used(row):
+    """The paper's Fig 2 count: cardinal conflicts chosen plus symmetry reasoning applied
+    (target, corridor and rectangle splits)."""
+    e = extra(row)
+    return (int(row.get("cardinal") or 0) + int(row.get("target_splits") or 0) +
+            int(e.get("corridor_splits") or 0) + int(e.get("rectangle_splits") or 0))

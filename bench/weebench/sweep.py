@@ -1,8 +1,9 @@
 """Sweep files (JSON or TOML): load, validate and expand into chains of runs.
 
 A chain is one (map, setting, seed): its runs are every scen at each agent count, and the
-paper's protocol walks the agent counts upwards and stops a chain once fewer than
-`stop_below` of the scens at a count are solved (see protocol.py).
+paper's protocol walks the agent counts upwards and stops a chain once every scen of a count
+failed (`stop_rule = "paper"`, the default), or once fewer than `stop_below` of them solved
+(`stop_rule = "half"`, stop_below 0.5, or any `stop_below`; see protocol.py).
 """
 import functools
 import hashlib
@@ -11,7 +12,7 @@ import json
 import os
 from dataclasses import dataclass, field
 
-from . import params as P
+from . import params as P, solvers
 
 TABLE_KINDS = ("speedup", "llstats", "success")
 
@@ -47,7 +48,7 @@ class Run:
     def run_id(self):
         # Everything that changes what the solver does or how the row is read, nothing else.
         key = [self.sweep, self.setting.label, self.setting.axes_key, self.map, self.scen_kind, self.scen, self.agents,
-               sorted((k, P.fmt(v)) for k, v in self.setting.params.items())]
+               sorted((k, P.fmt(v)) for k, v in self.setting.params.items() if P.ID_OPTIONAL.get(k, object()) != v)]
         return hashlib.sha1(json.dumps(key).encode()).hexdigest()[:16]
 
 
@@ -57,7 +58,11 @@ class Chain:
     setting: Setting
     levels: tuple                # agent counts, ascending
     scens: tuple                 # scen indices
-    stop_below: float
+    stop_below: object           # None: the paper's rule (stop once all scens of a count fail); else a fraction
+
+    @property
+    def stop_text(self):
+        return "all fail" if self.stop_below is None else f"below {self.stop_below:g}"
 
     @property
     def key(self):
@@ -137,6 +142,29 @@ def _levels(spec, cap):
     return tuple(k for k in lv if cap is None or k <= cap)
 
 
+STOP_RULES = ("paper", "half")
+
+
+def _stop_below(agents, where):
+    """The chain's stop rule from the agents table: None for the paper's (stop once every scen
+    of a count failed), else the fraction below which it stops. A list of counts runs them all."""
+    rule = agents.get("stop_rule")
+    if rule is not None and rule not in STOP_RULES:
+        raise ValueError(f"{where}agents.stop_rule must be one of {STOP_RULES}, got {rule!r}")
+    if "stop_below" in agents:
+        if rule == "paper":
+            raise ValueError(f"{where}agents: stop_rule = \"paper\" takes no stop_below")
+        v = float(agents["stop_below"])
+        if not 0 <= v <= 1:
+            raise ValueError(f"{where}agents.stop_below must be in [0, 1], got {v}")
+        return v
+    if rule == "half":
+        return 0.5
+    if "list" in agents and rule is None:
+        return 0.0
+    return None
+
+
 def scen_agents(path):
     """Number of agents a MovingAI scen file holds (its lines after 'version')."""
     with open(path) as f:
@@ -185,18 +213,30 @@ def parse(doc, data_dir=None, check_files=True):
                 caps.append(scen_agents(sp))
             cap = min(caps)
         levels = _levels(agents, cap)
-        stop_below = float(agents.get("stop_below", 0.5 if "list" not in agents else 0.0))
+        stop_below = _stop_below(agents, f"map {mname}: ")
         for combo in itertools.product(*(axes[a] for a in axis_names)) if axis_names else [()]:
             ax = tuple(zip(axis_names, combo))
             for s in settings:
                 raw = dict(common)
                 raw.update({k: v for k, v in s.items() if k not in ("label", "baseline")})
                 raw.update(dict(ax))
-                st = Setting(s["label"], P.normalize(raw), ax, bool(s.get("baseline")),
+                norm = P.normalize(raw)
+                solvers.check_params(norm["solver_kind"], norm, f"setting {s['label']!r}: ")
+                st = Setting(s["label"], norm, ax, bool(s.get("baseline")),
                              "" if s.get("baseline") else base)
                 chains.append(Chain(mname, st, levels, tuple(scens), stop_below))
     return Sweep(name, doc.get("title", name), table, doc.get("paper", ""), kind, chains, doc)
 
 
-def load(path, data_dir=None, check_files=True):
-    return parse(load_file(path), data_dir, check_files)
+def with_kind(doc, kind):
+    """The sweep with every setting run by solver kind `kind` (bench run --kind): a copy, so the
+    run ids differ from the same sweep's runs with another kind."""
+    if not kind:
+        return doc
+    doc = json.loads(json.dumps(doc))
+    doc["settings"] = [dict(s, solver_kind=kind) for s in doc["settings"]]
+    return doc
+
+
+def load(path, data_dir=None, check_files=True, kind=None):
+    return parse(with_kind(load_file(path), kind), data_dir, check_files)

@@ -29,13 +29,16 @@ def task_csv(jobdir, task_id):
     return os.path.join(jobdir, "tasks", f"task-{task_id:04d}.csv")
 
 
-def freeze(sweep, jobdir, n_tasks, solver, data_dir, engine):
+def freeze(sweep, jobdir, n_tasks, solver, data_dir, engine, refs=None):
     """Writes jobdir/job.json: the sweep as parsed plus how to run it, so tasks that start later
     (or on other hosts) see exactly what was submitted."""
     os.makedirs(os.path.join(jobdir, "tasks"), exist_ok=True)
     os.makedirs(os.path.join(jobdir, "logs"), exist_ok=True)
     job = {"sweep": sweep.source, "tasks": n_tasks, "solver": os.path.abspath(solver),
            "data": os.path.abspath(data_dir), "engine": engine}
+    for k, v in (refs or {}).items():  # reference / reference_w binaries, when the sweep runs them
+        if v:
+            job[k] = os.path.abspath(v)
     path = os.path.join(jobdir, "job.json")
     write_atomic(path, json.dumps(job, indent=1) + "\n")
     return path

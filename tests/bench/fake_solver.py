@@ -17,6 +17,11 @@ HEADER = ("map,scen,agents,high_level,low_level,suboptimality,r,wh,lb_mode,targe
 
 
 def main(argv):
+    if argv == ["--help"]:  # like weecbs --help; FAKE_NO_CLOCK: a solver from before --clock
+        print("usage: weecbs --map M.map --scen S.scen --agents K [options]")
+        if not os.environ.get("FAKE_NO_CLOCK"):
+            print("  --clock cpu|wall          clock of the limit and runtime_s")
+        return 0
     a = {}
     flags = set()
     i = 0
@@ -31,7 +36,8 @@ def main(argv):
     low = a.get("--low-level", "focal")
     if os.environ.get("FAKE_LOG"):
         with open(os.environ["FAKE_LOG"], "a") as f:
-            f.write(f"{os.path.basename(a['--scen'])} {k} {low} {a.get('--r', 'inf')} {'--target-conflicts' in flags}\n")
+            f.write(f"{os.path.basename(a['--scen'])} {k} {low} {a.get('--r', 'inf')} {'--target-conflicts' in flags}"
+                    f" {a.get('--clock', '-')}\n")
     time.sleep(float(os.environ.get("FAKE_SLEEP", "0")))
     solved = k <= int(os.environ.get("FAKE_SOLVE_UPTO", "20"))
     rt = 0.05 * k * (0.5 if low == "wf" else 1.0)

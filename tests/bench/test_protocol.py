@@ -1,4 +1,5 @@
-"""The stop rule: agent counts open level by level; a chain stops below half solved."""
+"""The stop rule: agent counts open level by level; a chain stops once a level all failed (the
+paper's rule), or below half solved (stop_rule = "half")."""
 import unittest
 
 import helpers  # noqa: F401  (puts bench/ on sys.path)
@@ -33,7 +34,17 @@ class StopRule(unittest.TestCase):
         self.assertEqual({r.agents for r in st.ready}, {20})  # 30 waits for the rest of 20
         self.assertEqual(len(st.ready), 2)
 
+    def test_paper_rule_stops_only_when_all_fail(self):
+        done = finish(self.sw, self.c, 10, 1)                    # 1 of 4: go on
+        self.assertEqual({r.agents for r in protocol.chain_state(self.sw, self.c, done).ready}, {20})
+        done.update(finish(self.sw, self.c, 20, 0))              # 0 of 4: stop
+        st = protocol.chain_state(self.sw, self.c, done)
+        self.assertTrue(st.finished)
+        self.assertEqual(st.remaining, 0)
+
     def test_half_solved_continues_under_half_stops(self):
+        self.sw = S.parse(dict(DOC, agents=dict(DOC["agents"], stop_rule="half")), None, check_files=False)
+        self.c = self.sw.chains[0]
         done = finish(self.sw, self.c, 10, 2)                    # exactly half: go on
         self.assertEqual({r.agents for r in protocol.chain_state(self.sw, self.c, done).ready}, {20})
         done.update(finish(self.sw, self.c, 20, 1))              # 1 of 4: stop

@@ -24,7 +24,7 @@ def key_of_row(r):
 
 
 def key_of_log(line):
-    scen, k, low, r, _ = line.split()
+    scen, k, low, r = line.split()[:4]
     return (scen, k, low, r)
 
 
@@ -115,7 +115,7 @@ class Resume(unittest.TestCase):
         self.assertIn(victim["run_id"], again)
         extra = dict(kv.split("=") for kv in again[victim["run_id"]]["extra"].split(";"))
         self.assertEqual(extra["new_counter"], "7")  # solver columns the bench does not know are kept
-        self.assertGreater(float(extra["cpu_s"]), 0)  # and the bench's own CPU-time and memory measurements
+        self.assertGreater(float(again[victim["run_id"]]["cpu_s"]), 0)  # the bench's own CPU time (a column) and memory
         self.assertGreater(float(extra["maxrss_mb"]), 0)
 
 

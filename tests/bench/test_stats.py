@@ -80,10 +80,14 @@ class Work(unittest.TestCase):
         w = St.work(rows, "B", lambda r: True)
         self.assertEqual(w["n"], 2)
         self.assertAlmostEqual(w["ll_nodes"], 2000)     # mean total LL nodes
-        self.assertAlmostEqual(w["ct_nodes"], 8)        # mean of generated + bypasses: (6 + 10) / 2
+        self.assertAlmostEqual(w["ct_nodes"], 6)        # ours: hl_generated counts the bypass nodes: (5 + 7) / 2
         self.assertAlmostEqual(w["ll_per_call"], 100)   # 4000 nodes / 40 calls
         self.assertAlmostEqual(w["runtime"], 2.0)
         self.assertEqual(w["solved"], 1)
+        # the authors' code does not push a node for a bypass: there it is generated + bypasses
+        for r in rows:
+            r["solver_kind"] = "eecbs-ref"
+        self.assertAlmostEqual(St.work(rows, "B", lambda r: True)["ct_nodes"], 8)  # (6 + 10) / 2
 
 
     def test_work_ratios(self):
@@ -94,7 +98,7 @@ class Work(unittest.TestCase):
         w = St.work_ratios(rows, "M", "B")
         self.assertEqual(w["n"], 1)                    # only where both solved
         self.assertAlmostEqual(w["ll_nodes"], 0.1)     # 100 / 1000
-        self.assertAlmostEqual(w["ct_nodes"], 2.0)     # 12 / 6
+        self.assertAlmostEqual(w["ct_nodes"], 2.0)     # 10 / 5
         self.assertAlmostEqual(w["ll_per_call"], 0.05)  # (100 / 20) / (1000 / 10)
 
 
@@ -109,7 +113,7 @@ class ReportTables(unittest.TestCase):
         with open(report.write([path], os.path.join(d, "rep"), plots_on=False)) as f:
             md = f.read()
         # 1.075 to 3 digits; no CPU times in these rows
-        self.assertIn("| M | - | 4 | 0.55 | 0.775 | 25% | 3/4 | 1.08 | - |", md)
+        self.assertIn("| M | - | 4 | 0.55 | 0.775 | 25% | 3/4 | 1.08 | 0.55 | - |", md)  # no preprocessing recorded here
 
     def test_success_table(self):
         rows = [dict(r, table="success") for r in ROWS]

@@ -49,8 +49,33 @@ class SweepExpansion(unittest.TestCase):
         b = next(c for c in sw.chains if c.map == "tiny-b")
         self.assertEqual(a.levels, (4, 8, 12))          # the scens hold 12 agents
         self.assertEqual(b.levels, (4, 8))              # the map's own stop
-        self.assertEqual(a.stop_below, 0.5)
+        self.assertIsNone(a.stop_below)                 # the paper's rule by default
         self.assertEqual(len(sw.all_runs()), 10 * 3 * 3 + 10 * 2 * 3)
+
+    def test_stop_rules(self):
+        def rule(agents):
+            return S.parse(dict(DOC, agents=dict(DOC["agents"], **agents)), self.data).chains[0].stop_below
+        self.assertIsNone(rule({"stop_rule": "paper"}))
+        self.assertEqual(rule({"stop_rule": "half"}), 0.5)
+        self.assertEqual(rule({"stop_below": 0.3}), 0.3)
+        for bad in ({"stop_rule": "never"}, {"stop_rule": "paper", "stop_below": 0.5}, {"stop_below": 2}):
+            with self.assertRaises(ValueError):
+                rule(bad)
+
+    def test_reference_kinds_checked(self):
+        base = dict(DOC, axes={})  # target conflicts counted is not in the authors' current code
+        doc = dict(base, settings=[{"label": "ref", "solver_kind": "eecbs-ref"}])
+        self.assertEqual(S.parse(doc, self.data).chains[0].setting.params["solver_kind"], "eecbs-ref")
+        for bad in ({"low_level": "wf", "r": 5}, {"low_level": "wo", "wh": 1.1}, {"target_conflicts": True},
+                    {"lb": "improved"}, {"high_level": "pp"}):
+            with self.assertRaises(ValueError, msg=bad):
+                S.parse(dict(base, settings=[dict({"label": "ref", "solver_kind": "eecbs-ref"}, **bad)]), self.data)
+        # the W-EECBS branch runs WF; --kind forces a kind on every setting and changes the run ids
+        w = S.parse(S.with_kind(dict(base, settings=[{"label": "wf", "low_level": "wf", "r": 5, "wh": 8}]),
+                                "w-eecbs-ref"), self.data)
+        ours = S.parse(dict(base, settings=[{"label": "wf", "low_level": "wf", "r": 5, "wh": 8}]), self.data)
+        self.assertEqual(w.chains[0].setting.params["solver_kind"], "w-eecbs-ref")
+        self.assertNotEqual(w.all_runs()[0].run_id, ours.all_runs()[0].run_id)
 
     def test_list_agents_have_no_stop_rule(self):
         doc = dict(DOC, agents={"list": [10, 2, 6]})
