@@ -6,7 +6,16 @@
 #   WEECBS_SOLVER=... WEECBS_BENCH_DIR=... JOBS=1 bench/reproduce.sh
 #   REPORT_ONLY=1 bench/reproduce.sh          # just rebuild docs/results/ from docs/results/runs/
 #   SWEEPS="rectangle" bench/reproduce.sh     # only these sweeps (and their reports)
+#   PROTOCOL=1 bench/reproduce.sh             # the paper's protocol runs (bench/sweeps/, hours), see below
 # The run CSVs are copied to docs/results/runs/, so the report can be rebuilt from a checkout.
+#
+# PROTOCOL=1: the full-protocol sweeps of issue 15, in this order, with the resumable runner on
+# JOBS (default 2) workers and the CPU clock: tableA1-wso2, tableA2-llstats, table4-llstats,
+# tableA1-wso, fig4-grid (PROTOCOL_SWEEPS="..." picks others from bench/sweeps/), and
+# tableA1-wso2-ref with the authors' W-EECBS when WEECBS_REFERENCE_W names its binary. Results
+# in out/bench/<solver commit>/p-<sweep>/; the CSVs are copied to docs/results/protocol/runs/
+# after each sweep (so they can be committed as they grow) and the report is written to
+# docs/results/protocol/. Interrupt and rerun at will: finished runs are never redone.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bench="$root/bench/bench"
@@ -29,6 +38,25 @@ if [ -n "$only" ]; then
   for s in "${pick[@]}"; do case "$mine" in *" $s "*) own+=("$s") ;; *) sweeps+=("$s") ;; esac; done
 fi
 echo "reproduce: solver $solver (commit $commit), results in $out" >&2
+if [ "${PROTOCOL:-0}" = 1 ]; then
+  read -r -a psweeps <<< "${PROTOCOL_SWEEPS:-tableA1-wso2 tableA2-llstats table4-llstats tableA1-wso fig4-grid}"
+  ref_w="${WEECBS_REFERENCE_W:-}"
+  [ -n "$ref_w" ] && [ -z "${PROTOCOL_SWEEPS:-}" ] && psweeps=("${psweeps[0]}" tableA1-wso2-ref "${psweeps[@]:1}")
+  pruns="$root/docs/results/protocol/runs"
+  mkdir -p "$pruns"
+  csvs=()
+  for s in "${psweeps[@]}"; do
+    if [ "${REPORT_ONLY:-0}" != 1 ]; then
+      "$bench" run "$root/bench/sweeps/$s.toml" -j "${JOBS:-2}" --out "$out/p-$s" ${ref_w:+--reference-w "$ref_w"}
+      cp "$out/p-$s/results.csv" "$pruns/.$s.csv.tmp" && mv "$pruns/.$s.csv.tmp" "$pruns/$s.csv"
+    fi
+    [ -f "$pruns/$s.csv" ] && csvs+=("$pruns/$s.csv")
+  done
+  [ "${#csvs[@]}" -gt 0 ] && "$bench" report "${csvs[@]}" --out "$root/docs/results/protocol" \
+    --preamble "$root/docs/results/protocol/preamble.md" \
+    --title "Reproducing Veerapaneni et al. (AAAI 2023) on the paper's protocol"
+  exit 0
+fi
 runs="$root/docs/results/runs"
 if [ "${REPORT_ONLY:-0}" != 1 ]; then
   for s in "${sweeps[@]}" "${own[@]}"; do

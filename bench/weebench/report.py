@@ -145,7 +145,9 @@ def grid_cells(rows):
     settings do not span at least 2 r and 2 w_h values. Returns (cells, r values, w_h values)."""
     meth = [r for r in rows if r["is_baseline"] != "1" and r.get("baseline")]
     rs, whs = _floats(meth, "r"), _floats(meth, "wh")
-    if len(rs) < 2 or len(whs) < 2:
+    pairs = {(float(r["r"]), float(r["wh"])) for r in meth}
+    # a grid: some r at two w_h values and some w_h at two r values (else the table is a list)
+    if not (any(sum(p[0] == r for p in pairs) > 1 for r in rs) and any(sum(p[1] == w for p in pairs) > 1 for w in whs)):
         return None
     cells = {}
     for m in G.maps_in_order(rows):
@@ -193,7 +195,7 @@ def timing_note(rows):
                    + (" (their times are not clean):" if low else "."))
         for sh, r in low[:10]:
             out.append(f"  - {G.map_name(r)} scen {r['scen_index']} k {r['agents']} {r['setting']}"
-                       f"{' [' + r['axes'] + ']' if r['axes'] else ''}: {F.pct(sh)} ({r['cpu_s'] or St.cpu_time(r)} s CPU "
+                       f"{' [' + r['axes'] + ']' if r['axes'] else ''}: {F.pct(sh)} ({St.cpu_time(r):.3g} s CPU "
                        f"in {r['wall_s']} s, {r['status']})")
         if len(low) > 10:
             out.append(f"  - and {len(low) - 10} more")
