@@ -141,23 +141,23 @@ def _floats(rows, col):
 
 
 def grid_cells(rows):
-    """Fig 4: (r, w_h) grids of median speedup per map, or None when the sweep's method
-    settings do not span at least 2 r and 2 w_h values. Returns (cells, r values, w_h values)."""
-    meth = [r for r in rows if r["is_baseline"] != "1" and r.get("baseline")]
+    """Fig 4: (r, w_h) grids of the WF settings' median speedup per map (and axis values, when
+    the sweep has several), or None when they do not form a grid (some r at two w_h values and
+    some w_h at two r values). Returns (cells, r values, w_h values)."""
+    meth = [r for r in rows if r["is_baseline"] != "1" and r.get("baseline") and r["low_level"] == "wf"]
     rs, whs = _floats(meth, "r"), _floats(meth, "wh")
     pairs = {(float(r["r"]), float(r["wh"])) for r in meth}
-    # a grid: some r at two w_h values and some w_h at two r values (else the table is a list)
     if not (any(sum(p[0] == r for p in pairs) > 1 for r in rs) and any(sum(p[1] == w for p in pairs) > 1 for w in whs)):
         return None
+    several = len({r["axes"] for r in meth}) > 1
     cells = {}
-    for m in G.maps_in_order(rows):
-        mrows = [r for r in rows if G.map_name(r) == m]
-        for s in G.settings_in_order([r for r in mrows if r in meth or r["is_baseline"] != "1"]):
-            srows = [r for r in mrows if r["setting"] == s and r["is_baseline"] != "1"]
-            if not srows:
-                continue
-            c = St.compare(mrows, s, srows[0]["baseline"], axes=srows[0]["axes"])
-            cells.setdefault(m, {})[(float(srows[0]["r"]), float(srows[0]["wh"]))] = c["median"]
+    for (m, ax), grp in G.by(meth, lambda r: (G.map_name(r), r["axes"])).items():
+        name = m + (f" [{ax.replace(';', ', ')}]" if several and ax else "")
+        mrows = [r for r in rows if G.map_name(r) == m and r["axes"] == ax]
+        for s in G.settings_in_order(grp):
+            first = next(r for r in grp if r["setting"] == s)
+            c = St.compare(mrows, s, first["baseline"], axes=ax)
+            cells.setdefault(name, {})[(float(first["r"]), float(first["wh"]))] = c["median"]
     return cells, rs, whs
 
 

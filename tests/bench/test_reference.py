@@ -102,6 +102,37 @@ class Kinds(unittest.TestCase):
         self.assertIn("12 solved rows rerun, 12 the same", p.stdout)
 
 
+class Figures(unittest.TestCase):
+    def test_grid_reasoning_and_ct_node_figures(self):
+        d = H.tempdir(self)
+        data = H.make_data(os.path.join(d, "data"))
+        docs = {
+            "grid": {"name": "grid", "table": "speedup", "maps": ["tiny-a"], "scens": [1], "agents": {"list": [4, 8]},
+                     "settings": [{"label": "EECBS", "baseline": True},
+                                  {"label": "WF r={r} wh={wh}", "low_level": "wf", "grid": {"r": [2, 4], "wh": [1, 2]}},
+                                  {"label": "WO lb={lb}", "low_level": "wo", "wh": 1.5, "grid": {"lb": ["naive", "improved"]}}]},
+            "pp": {"name": "pp", "table": "success", "maps": ["tiny-a"], "scens": [1], "agents": {"list": [4, 8]},
+                   "settings": [{"label": "PP", "baseline": True, "high_level": "pp"}, {"label": "CBSPP", "high_level": "cbspp"}]},
+        }
+        csvs = []
+        for name, doc in docs.items():
+            sw = H.write(os.path.join(d, name + ".json"), json.dumps(doc))
+            out = os.path.join(d, "out-" + name)
+            H.bench("run", sw, "--out", out, "--data", data, "--solver", H.FAKE_SOLVER, "--quiet")
+            csvs.append(os.path.join(out, "results.csv"))
+        rep = os.path.join(d, "rep")
+        H.bench("report", *csvs, "--out", rep)
+        with open(os.path.join(rep, "README.md")) as f:
+            md = f.read()
+        # the fake WF runs twice as fast as the baseline at every (r, w_h)
+        self.assertIn("| r \\ w_h | 1 | 2 |\n|---|---|---|\n| 2 | 2 | 2 |\n| 4 | 2 | 2 |", md)
+        for png in ("grid-grid.png", "grid-reasoning.png", "pp-ctnodes.png", "pp-success.png"):
+            with open(os.path.join(rep, png), "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n", png)
+            self.assertIn(f"]({png})", md)
+        self.assertNotIn("pp-grid.png", md)
+
+
 class Core(unittest.TestCase):
     def test_side_by_side_alternates_and_writes_the_table(self):
         d = H.tempdir(self)
