@@ -10,7 +10,9 @@ The authors' CSV (CBS::saveResults): `runtime` is the process CPU clock (clock()
 search only, `preprocessing runtime` (building the per-agent heuristic tables) apart;
 `solution cost` is -1 on a timeout, -2 when no solution exists; `#high-level generated`
 counts CT nodes pushed, so a bypass (adopted in place, its children deleted) is not in it,
-while ours counts the bypass node (stats.ct_nodes reads both the same way). Here runtime_s
+while ours counts the bypass node (stats.ct_nodes reads both the same way); `#low-level
+expanded` sums the CT's low-level searches only (the WDG's two-agent sub-CBS keeps its own
+counters), like our ll_expanded (ours has those in heuristic_ll_expanded). Here runtime_s
 is search + preprocessing for every kind, preprocess_s the preprocessing alone.
 """
 import csv
