@@ -23,7 +23,7 @@ def flags_of(row):
     e = St.extra(row)
     p = dict(P.DEFAULTS)
     p.update({"high_level": row["high_level"], "low_level": row["low_level"],
-              "suboptimality": float(row["suboptimality"]), "r": P._number("r", row["r"]), "wh": float(row["wh"]),
+              "suboptimality": float(row["suboptimality"]), "r": float(row["r"]), "wh": float(row["wh"]),
               "lb": row["lb_mode"], "target_conflicts": row["target_conflicts"] == "1",
               "prioritize": row["prioritize"] == "1", "bypass": row["bypass"] == "1",
               "target_reasoning": row["target_reasoning"] == "1", "seed": int(row["seed"]),

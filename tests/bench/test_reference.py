@@ -102,6 +102,20 @@ class Kinds(unittest.TestCase):
         self.assertIn("12 solved rows rerun, 12 the same", p.stdout)
 
 
+class OldRows(unittest.TestCase):
+    def test_flags_rebuilt_for_rows_without_the_column(self):
+        from weebench import params as P, verify
+        row = {"high_level": "eecbs", "low_level": "wf", "suboptimality": "2", "r": "inf", "wh": "8", "lb_mode": "naive",
+               "target_conflicts": "1", "prioritize": "1", "bypass": "0", "target_reasoning": "1", "seed": "3",
+               "time_limit": "10", "memory_limit_mb": "2048",
+               "extra": "heuristic=dg;corridor=0;rectangle=1;rectangle_kind=sg;cpu_s=1.0"}
+        want = P.normalize({"low_level": "wf", "suboptimality": 2, "r": "inf", "wh": 8, "target_conflicts": True,
+                            "bypass": False, "seed": 3, "time_limit": 10, "memory_limit_mb": 2048, "heuristic": "dg",
+                            "corridor_reasoning": False, "rectangle": "sg"})
+        self.assertEqual(verify.flags_of(row), P.solver_args(want))
+        self.assertEqual(verify.flags_of(dict(row, flags="--r 5 --time-limit '1'")), ["--r", "5", "--time-limit", "1"])
+
+
 class Figures(unittest.TestCase):
     def test_grid_reasoning_and_ct_node_figures(self):
         d = H.tempdir(self)
