@@ -24,9 +24,20 @@ def by(rows, keyfn):
     return out
 
 
+# sweep name -> its setting labels in the sweep file's order (bench report fills it from the
+# shipped sweep files); rows of several workers finish in any order.
+ORDER = {}
+
+
 def settings_in_order(rows):
-    """Setting labels in the order the rows first name them (the sweep file's order)."""
-    return list(OrderedDict.fromkeys(r["setting"] for r in rows))
+    """Setting labels in the sweep file's order when known, else the baseline first and then in
+    the order the rows first name them."""
+    seen = list(OrderedDict.fromkeys(r["setting"] for r in rows))
+    order = ORDER.get(rows[0]["sweep"]) if rows else None
+    if order:
+        return sorted(seen, key=lambda s: order.index(s) if s in order else len(order))
+    base = {r["setting"] for r in rows if r.get("is_baseline") == "1"}
+    return sorted(seen, key=lambda s: s not in base)
 
 
 def map_name(row):

@@ -221,7 +221,8 @@ def overview(rows_by_sweep):
 
 
 def sweep_titles():
-    """Titles of the sweeps shipped in bench/sweeps (the run CSV carries only their names)."""
+    """Titles of the sweeps shipped in bench/sweeps (the run CSV carries only their names); also
+    records each one's setting order in G.ORDER."""
     import glob
     from . import sweep as S
     out = {}
@@ -230,6 +231,8 @@ def sweep_titles():
         try:
             doc = S.load_file(f)
             out[str(doc["name"])] = str(doc.get("title", doc["name"]))
+            sw = S.parse(doc, None, check_files=False)
+            G.ORDER[sw.name] = list(dict.fromkeys(c.setting.label for c in sw.chains))
         except (OSError, ValueError, KeyError):
             continue
     return out
@@ -245,10 +248,10 @@ def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on
     if preamble:
         with open(preamble) as f:
             md += [f.read().rstrip(), ""]
+    titles = sweep_titles()
     commits = sorted({r["commit"] for r in rows if r.get("commit")})
     md += ["## Runs", "", f"Generated {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())} by `bench report` "
            f"from {len(rows)} runs; solver commit {', '.join(commits) or 'unknown'}.", "", overview(by_sweep), ""]
-    titles = sweep_titles()
     for name, srows in by_sweep.items():
         kind = srows[0]["table"]
         md += [f"## {titles.get(name, name)}" + (f" (`{name}`)" if name in titles else ""), ""]
