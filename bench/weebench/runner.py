@@ -130,7 +130,7 @@ def execute(run, solver, data_dir, tmp_dir, engine="local", commit="", paper="",
     if solver_row and solver_row.get("status") == "cancelled":
         raise Interrupted("solver cancelled")
     row.update({"exit_code": str(rc), "wall_s": f"{wall:.3f}", "cpu_s": f"{cpu_s:.3f}",
-                "finished_at": time.strftime("%Y-%m-%dT%H:%M:%S")})
+                "finished_at": time.strftime("%Y-%m-%dT%H:%M:%S", time.gmtime())})
     if solver_row and solvers.exit_ok(kind, rc):
         extra = []
         if kind != "weecbs":
