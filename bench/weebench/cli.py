@@ -131,6 +131,13 @@ def cmd_verify(args):
     refs = _refs(args)
     binaries = {"weecbs": args.solver or paths.default_solver(), "eecbs-ref": refs["reference"],
                 "w-eecbs-ref": refs["reference_w"]}
+    from . import csvlog
+    made = sorted({r["commit"] for r in csvlog.read_many(args.csv)
+                   if (r.get("solver_kind") or "weecbs") == "weecbs" and r.get("commit")})
+    now = paths.solver_commit(binaries["weecbs"])
+    if made and now and made != [now]:
+        print(f"verify: note: rows made by solver commit {', '.join(c[:12] for c in made)}, rerun with {now[:12]}; "
+              f"node counts may differ by the solver changes in between", file=sys.stderr)
     n, bad = verify.verify(args.csv, binaries, args.data or paths.default_data(), args.sample,
                            log=(lambda *a: None) if args.quiet else print)
     for line in bad:
