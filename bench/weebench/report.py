@@ -174,6 +174,40 @@ def grid_section(rows):
     return out
 
 
+def reference_section(by_sweep):
+    """For a sweep X run by ours and X-ref run by the authors' code: per method row, the paper's
+    numbers, the authors' code here and ours on the maps the reference ran (and ours on all)."""
+    out = []
+    for name, rrows in by_sweep.items():
+        if not name.endswith("-ref") or name[:-4] not in by_sweep:
+            continue
+        orows_all = by_sweep[name[:-4]]
+        maps = set(G.maps_in_order(rrows))
+        orows = [r for r in orows_all if G.map_name(r) in maps]
+        body = []
+        for ax_key, arows in G.by(rrows, lambda r: r["axes"]).items():
+            base = next((r["setting"] for r in arows if r["is_baseline"] == "1"), None)
+            for st in [x for x in G.settings_in_order(arows) if x != base] if base else []:
+                sample = next(r for r in arows if r["setting"] == st)
+                ref = PV.speedup_ref(sample.get("paper", ""), G.target_of(sample), sample)
+                cells = [f"{F.num(ref[1])} / {ref[2]}% / {ref[3]}/{ref[4]}" if ref else "-"]
+                for rows_ in (arows, [r for r in orows if r["axes"] == ax_key],
+                              [r for r in orows_all if r["axes"] == ax_key]):
+                    b = next((r["setting"] for r in rows_ if r["is_baseline"] == "1"), None)
+                    c = St.compare(rows_, st, b, axes=ax_key) if b and any(r["setting"] == st for r in rows_) else None
+                    cells.append(f"{F.num(c['median'])} / {F.pct(c['faster'])} / {c['solved']}/{c['base_solved']}"
+                                 if c else "-")
+                body.append([st, ax_key.replace(";", ", ") or "-"] + cells)
+        if body:
+            out += [f"## `{name[:-4]}`: ours beside the authors' code (`{name}`)", "",
+                    f"Median speedup / % faster / solved vs baseline. The authors' code ran {len(maps)} maps "
+                    f"({', '.join(G.maps_in_order(rrows))}); ours is shown on the same maps and on all "
+                    f"{len(G.maps_in_order(orows_all))}. The paper's numbers are over its 8 maps.", "",
+                    F.table(["method", "axes", "paper", "authors' code here", "ours, same maps", "ours, all maps"],
+                            body), ""]
+    return out
+
+
 def timing_note(rows):
     """What every table of a sweep rests on: solver kinds and commits, dates, clock, load, and
     the runs that got under 90% of a CPU (their times are not clean)."""
@@ -282,6 +316,7 @@ def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on
                                                          f"{name}: CT nodes", St.ct_nodes, "CT nodes + bypasses"):
                 figs.append((f"{_slug(name)}-ctnodes.png", "CT nodes against agents (Fig 5)"))
             md += [f"![{name}: {cap}]({fn})" for fn, cap in figs] + [""]
+    md += reference_section(by_sweep)
     path = os.path.join(out_dir, "README.md")
     write_atomic(path, "\n".join(md) + "\n")
     return path

@@ -60,6 +60,20 @@ class Kinds(unittest.TestCase):
         self.assertEqual(p.returncode, 2)
         self.assertIn("--reference", p.stderr)
 
+    def test_report_puts_the_authors_code_beside_ours(self):
+        out_ours, _ = self._run()
+        ref_doc = dict(SWEEP, name="ref-ref", common=dict(SWEEP["common"], solver_kind="w-eecbs-ref"))
+        self.sweep = H.write(os.path.join(self.d, "ref-ref.json"), json.dumps(ref_doc))
+        out_ref, _ = self._run("--reference-w", FAKE_REF)
+        rep = os.path.join(self.d, "rep")
+        H.bench("report", os.path.join(out_ours, "results.csv"), os.path.join(out_ref, "results.csv"), "--out", rep,
+                "--no-plots")
+        with open(os.path.join(rep, "README.md")) as f:
+            md = f.read()
+        self.assertIn("## `ref`: ours beside the authors' code (`ref-ref`)", md)
+        # fake reference: WF search 2x faster plus 0.25 s preprocessing (k = 10: 0.35 / 0.3, k = 20: 0.45 / 0.35); fake ours: 2x
+        self.assertIn("| WF r=5 wh=8 | - | - | 1.23 / 100% / 6/6 | 2 / 100% / 6/6 | 2 / 100% / 6/6 |", md)
+
     def test_clock_flag_when_the_solver_has_it(self):
         _, rows = self._run()
         self.assertEqual({r["clock"] for r in rows}, {"cpu"})
