@@ -1,6 +1,6 @@
 """`bench core`: the core benchmark side by side with the authors' code (issue 14's benchmark).
 
-The same instances (CASES, the list of bench/core_bench.cpp) go through the reference and ours,
+The same instances (CASES, read from the list in bench/core_bench.cpp) go through the reference and ours,
 alternating, one process at a time: per instance the authors' EECBS, our EECBS, the authors'
 W-EECBS, our W-EECBS (r = 5, w_h = 8), all at w_so = 2 with everything on. Rows go to a run
 CSV (resumable, as `bench run`), the table to Markdown between the markers in
@@ -8,20 +8,31 @@ docs/results/core-bench.md, replacing the table there.
 """
 import math
 import os
+import re
 
 from . import csvlog, fmt as F, params as P, runner, stats as St
 from .atomic import write_atomic
 from .engine import finished_rows
 from .sweep import Run, Setting
 
-# (map, random scen, agents, in the --quick list): the instances of bench/core_bench.cpp.
-CASES = [
-    ("random-32-32-20", 1, 150, True), ("random-32-32-20", 1, 200, True), ("random-32-32-20", 1, 250, True),
-    ("random-32-32-10", 1, 300, False), ("empty-32-32", 1, 300, False), ("empty-48-48", 1, 600, False),
-    ("den312d", 1, 200, True), ("den312d", 1, 300, True), ("den312d", 2, 300, False),
-    ("ht_chantry", 1, 600, False), ("ht_chantry", 2, 600, False), ("den520d", 1, 600, False),
-    ("Paris_1_256", 1, 600, False),
-]
+CORE_BENCH_CPP = os.path.join(os.path.dirname(__file__), "..", "core_bench.cpp")
+
+
+def cases_of(path=CORE_BENCH_CPP):
+    """(map, random scen, agents, in the --quick list) of every `{"map", scen, k, quick}` entry
+    of bench/core_bench.cpp's case list: one list for both benchmarks."""
+    with open(path) as f:
+        text = f.read()
+    body = text[text.index("cases = {"):]
+    body = body[:body.index("};")]
+    out = [(m, int(sc), int(k), q == "true")
+           for m, sc, k, q in re.findall(r'\{"([^"]+)",\s*(\d+),\s*(\d+),\s*(true|false)\}', body)]
+    if not out:
+        raise ValueError(f"{path}: no instances found in its `cases` list")
+    return out
+
+
+CASES = cases_of()
 
 BEGIN, END = "<!-- bench core: begin -->", "<!-- bench core: end -->"
 
