@@ -162,6 +162,13 @@ class Figures(unittest.TestCase):
 
 
 class Core(unittest.TestCase):
+    def test_instances_come_from_core_bench_cpp(self):
+        # issue 14's benchmark: at least 12 instances on at least 6 maps, the C++ bench's list
+        self.assertGreaterEqual(len(core.CASES), 12)
+        self.assertGreaterEqual(len({c[0] for c in core.CASES}), 6)
+        self.assertIn(("den520d", 1, 600, False), core.CASES)
+        self.assertTrue(any(c[3] for c in core.CASES))
+
     def test_side_by_side_alternates_and_writes_the_table(self):
         d = H.tempdir(self)
         data = H.make_data(os.path.join(d, "data"), agents=40)
