@@ -115,6 +115,10 @@ def execute(run, solver, data_dir, tmp_dir, engine="local", commit="", paper="",
         wall_cap += 60  # the authors' limit leaves out preprocessing (seconds on the big maps)
     row = base_row(run, engine, commit, paper)
     cpu_clock = kind != "weecbs" or solvers.supports_clock(solver)
+    if cpu_clock and grace is None:
+        # a CPU-clock limit takes longer in wall time when the solver shares its core (a share
+        # of 25-40% was seen with other jobs running): cap at 4x the limit, not 1.5x
+        wall_cap += limit * 2.5 + 30
     argv, fl = command(solver, data_dir, run, stats, kind, cpu_clock)
     row.update({"solver_kind": kind, "flags": solvers.shell(fl), "clock": "cpu" if cpu_clock else "wall",
                 "load_avg": _load()})
