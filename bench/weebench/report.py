@@ -33,14 +33,16 @@ def speedup_section(rows, name):
                     continue
                 c = St.compare(arows, s, base, axes=arows[0]["axes"])
                 cpu = St.compare(arows, s, base, axes=arows[0]["axes"], clock=St.cpu_time)
+                srch = St.compare(arows, s, base, axes=arows[0]["axes"], clock=St.search_time)
                 sample = next(r for r in arows if r["setting"] == s)
                 ref = PV.speedup_ref(paper, tgt, sample)
                 body.append([s, ax_key.replace(";", ", ") or "-", F.num(c["max"]), F.num(c["median"]),
                              F.num(c["geomean"]), F.pct(c["faster"]), f"{c['solved']}/{c['base_solved']}",
-                             F.num(c["cost_ratio"]), F.num(cpu["median"]) if cpu else "-"] +
+                             F.num(c["cost_ratio"]), F.num(srch["median"]) if srch else "-",
+                             F.num(cpu["median"]) if cpu else "-"] +
                             ([F.num(ref[0]), F.num(ref[1]), f"{ref[2]}%", f"{ref[3]}/{ref[4]}"] if ref else ["-"] * 4))
         out.append(F.table(["method", "axes", "max", "median", "geo mean", "% faster", "# solved vs baseline",
-                            "cost / baseline", "median by CPU time", "paper max", "paper median", "paper % faster", "paper solved"], body))
+                            "cost / baseline", "median w/o preprocessing", "median by process CPU", "paper max", "paper median", "paper % faster", "paper solved"], body))
         out.append("")
         out += per_map_table(trows)
         out += work_table(trows)
@@ -134,6 +136,108 @@ def success_section(rows, name):
 SECTIONS = {"speedup": speedup_section, "llstats": llstats_section, "success": success_section}
 
 
+def _floats(rows, col):
+    return sorted({float(r[col]) for r in rows if r.get(col) not in (None, "")})
+
+
+def grid_cells(rows):
+    """Fig 4: (r, w_h) grids of the WF settings' median speedup per map (and axis values, when
+    the sweep has several), or None when they do not form a grid (some r at two w_h values and
+    some w_h at two r values). Returns (cells, r values, w_h values)."""
+    meth = [r for r in rows if r["is_baseline"] != "1" and r.get("baseline") and r["low_level"] == "wf"]
+    rs, whs = _floats(meth, "r"), _floats(meth, "wh")
+    pairs = {(float(r["r"]), float(r["wh"])) for r in meth}
+    if not (any(sum(p[0] == r for p in pairs) > 1 for r in rs) and any(sum(p[1] == w for p in pairs) > 1 for w in whs)):
+        return None
+    several = len({r["axes"] for r in meth}) > 1
+    cells = {}
+    for (m, ax), grp in G.by(meth, lambda r: (G.map_name(r), r["axes"])).items():
+        name = m + (f" [{ax.replace(';', ', ')}]" if several and ax else "")
+        mrows = [r for r in rows if G.map_name(r) == m and r["axes"] == ax]
+        for s in G.settings_in_order(grp):
+            first = next(r for r in grp if r["setting"] == s)
+            c = St.compare(mrows, s, first["baseline"], axes=ax)
+            cells.setdefault(name, {})[(float(first["r"]), float(first["wh"]))] = c["median"]
+    return cells, rs, whs
+
+
+def grid_section(rows):
+    g = grid_cells(rows)
+    if not g:
+        return []
+    cells, rs, whs = g
+    out = ["Median speedup over the (r, w_h) grid (the paper's Fig 4: if r drives performance, values "
+           "change down a column and little along a row), per map:", ""]
+    for m, c in cells.items():
+        out += [f"{m}:", "", F.table(["r \\ w_h"] + [F.num(w) for w in whs],
+                                      [[F.num(r)] + [F.num(c.get((r, w))) for w in whs] for r in rs]), ""]
+    return out
+
+
+def reference_section(by_sweep):
+    """For a sweep X run by ours and X-ref run by the authors' code: per method row, the paper's
+    numbers, the authors' code here and ours on the maps the reference ran (and ours on all)."""
+    out = []
+    for name, rrows in by_sweep.items():
+        if not name.endswith("-ref") or name[:-4] not in by_sweep:
+            continue
+        orows_all = by_sweep[name[:-4]]
+        maps = set(G.maps_in_order(rrows))
+        orows = [r for r in orows_all if G.map_name(r) in maps]
+        body = []
+        for ax_key, arows in G.by(rrows, lambda r: r["axes"]).items():
+            base = next((r["setting"] for r in arows if r["is_baseline"] == "1"), None)
+            for st in [x for x in G.settings_in_order(arows) if x != base] if base else []:
+                sample = next(r for r in arows if r["setting"] == st)
+                ref = PV.speedup_ref(sample.get("paper", ""), G.target_of(sample), sample)
+                cells = [f"{F.num(ref[1])} / {ref[2]}% / {ref[3]}/{ref[4]}" if ref else "-"]
+                for rows_ in (arows, [r for r in orows if r["axes"] == ax_key],
+                              [r for r in orows_all if r["axes"] == ax_key]):
+                    b = next((r["setting"] for r in rows_ if r["is_baseline"] == "1"), None)
+                    c = St.compare(rows_, st, b, axes=ax_key) if b and any(r["setting"] == st for r in rows_) else None
+                    cells.append(f"{F.num(c['median'])} / {F.pct(c['faster'])} / {c['solved']}/{c['base_solved']}"
+                                 if c else "-")
+                body.append([st, ax_key.replace(";", ", ") or "-"] + cells)
+        if body:
+            out += [f"## `{name[:-4]}`: ours beside the authors' code (`{name}`)", "",
+                    f"Median speedup / % faster / solved vs baseline. The authors' code ran {len(maps)} maps "
+                    f"({', '.join(G.maps_in_order(rrows))}); ours is shown on the same maps and on all "
+                    f"{len(G.maps_in_order(orows_all))}. The paper's numbers are over its 8 maps.", "",
+                    F.table(["method", "axes", "paper", "authors' code here", "ours, same maps", "ours, all maps"],
+                            body), ""]
+    return out
+
+
+def timing_note(rows):
+    """What every table of a sweep rests on: solver kinds and commits, dates, clock, load, and
+    the runs that got under 90% of a CPU (their times are not clean)."""
+    kinds = G.by(rows, lambda r: r.get("solver_kind") or "weecbs")
+    who = "; ".join(f"{k} commit {', '.join(sorted({r['commit'][:12] for r in kr if r.get('commit')})) or 'unknown'}"
+                    for k, kr in kinds.items())
+    dates = sorted(r["finished_at"] for r in rows if r.get("finished_at"))
+    clocks = sorted({r.get("clock") or "wall (old row)" for r in rows})
+    loads = [float(r["load_avg"]) for r in rows if r.get("load_avg")]
+    out = [f"Solver: {who}. Runs finished {dates[0][:16]} to {dates[-1][:16]} UTC." if dates else f"Solver: {who}.",
+           f"Clock of runtime_s: {', '.join(clocks)}." +
+           (f" Load average at the starts: median {St.median(loads):.2f}, max {max(loads):.2f}." if loads else "")]
+    timed = [(St.cpu_share(r), r) for r in rows if float(r.get("wall_s") or 0) >= 1.0]
+    timed = [(sh, r) for sh, r in timed if sh is not None]
+    low = sorted([(sh, r) for sh, r in timed if sh < St.LOW_CPU_SHARE], key=lambda x: x[0])
+    if timed:
+        out.append(f"CPU share (cpu_s / wall_s) of the {len(timed)} runs over 1 s: median "
+                   f"{F.pct(St.median([sh for sh, _ in timed]))}; **{len(low)} under {F.pct(St.LOW_CPU_SHARE)}**"
+                   + (" (their times are not clean):" if low else "."))
+        for sh, r in low[:10]:
+            out.append(f"  - {G.map_name(r)} scen {r['scen_index']} k {r['agents']} {r['setting']}"
+                       f"{' [' + r['axes'] + ']' if r['axes'] else ''}: {F.pct(sh)} ({St.cpu_time(r):.3g} s CPU "
+                       f"in {r['wall_s']} s, {r['status']})")
+        if len(low) > 10:
+            out.append(f"  - and {len(low) - 10} more")
+    elif rows and not any(r.get("cpu_s") or St.extra(r).get("cpu_s") for r in rows):
+        out.append("CPU time was not recorded for these runs.")
+    return ["\n".join(out[:2]), ""] + (["\n".join(out[2:]), ""] if out[2:] else [])
+
+
 def overview(rows_by_sweep):
     body = []
     for name, rows in rows_by_sweep.items():
@@ -151,7 +255,8 @@ def overview(rows_by_sweep):
 
 
 def sweep_titles():
-    """Titles of the sweeps shipped in bench/sweeps (the run CSV carries only their names)."""
+    """Titles of the sweeps shipped in bench/sweeps (the run CSV carries only their names); also
+    records each one's setting order in G.ORDER."""
     import glob
     from . import sweep as S
     out = {}
@@ -160,6 +265,8 @@ def sweep_titles():
         try:
             doc = S.load_file(f)
             out[str(doc["name"])] = str(doc.get("title", doc["name"]))
+            sw = S.parse(doc, None, check_files=False)
+            G.ORDER[sw.name] = list(dict.fromkeys(c.setting.label for c in sw.chains))
         except (OSError, ValueError, KeyError):
             continue
     return out
@@ -175,14 +282,16 @@ def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on
     if preamble:
         with open(preamble) as f:
             md += [f.read().rstrip(), ""]
+    titles = sweep_titles()
     commits = sorted({r["commit"] for r in rows if r.get("commit")})
     md += ["## Runs", "", f"Generated {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())} by `bench report` "
            f"from {len(rows)} runs; solver commit {', '.join(commits) or 'unknown'}.", "", overview(by_sweep), ""]
-    titles = sweep_titles()
     for name, srows in by_sweep.items():
         kind = srows[0]["table"]
         md += [f"## {titles.get(name, name)}" + (f" (`{name}`)" if name in titles else ""), ""]
+        md += timing_note(srows)
         md += SECTIONS.get(kind, speedup_section)(srows, name)
+        md += grid_section(srows)
         if plots_on:
             figs = []
             if kind == "speedup" and PL.speedup_vs_agents(srows, os.path.join(out_dir, f"{_slug(name)}-speedup.png"),
@@ -194,7 +303,20 @@ def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on
             if kind in ("llstats", "speedup") and PL.llcall_vs_ct(
                     srows, os.path.join(out_dir, f"{_slug(name)}-llcall.png"), f"{name}: LL nodes per call vs CT nodes"):
                 figs.append((f"{_slug(name)}-llcall.png", "low-level nodes per call against CT nodes + bypasses"))
+            g = grid_cells(srows) if kind == "speedup" else None
+            if g and PL.grid_heatmap(g[0], g[1], g[2], os.path.join(out_dir, f"{_slug(name)}-grid.png"),
+                                     f"{name}: median speedup over r x w_h"):
+                figs.append((f"{_slug(name)}-grid.png", "median speedup over the r x w_h grid (Fig 4)"))
+            if len({r["lb_mode"] for r in srows if r["low_level"] == "wo"}) > 1 and PL.metric_vs_agents(
+                    srows, os.path.join(out_dir, f"{_slug(name)}-reasoning.png"),
+                    f"{name}: cardinal conflicts + symmetry reasoning used", St.reasoning_used, "cardinal + symmetry"):
+                figs.append((f"{_slug(name)}-reasoning.png", "cardinal conflicts and symmetry reasoning used, naive vs "
+                             "improved LB (Fig 2)"))
+            if kind == "success" and PL.metric_vs_agents(srows, os.path.join(out_dir, f"{_slug(name)}-ctnodes.png"),
+                                                         f"{name}: CT nodes", St.ct_nodes, "CT nodes + bypasses"):
+                figs.append((f"{_slug(name)}-ctnodes.png", "CT nodes against agents (Fig 5)"))
             md += [f"![{name}: {cap}]({fn})" for fn, cap in figs] + [""]
+    md += reference_section(by_sweep)
     path = os.path.join(out_dir, "README.md")
     write_atomic(path, "\n".join(md) + "\n")
     return path

@@ -10,7 +10,7 @@ from weebench import params as P
 
 # Solver flags the bench does not drive (yet): name -> why.
 NOT_IN_BENCH = {
-    "--clock": "issue 15 adds the clock to the bench's parameters",
+    "--clock": "not a sweep parameter: the bench passes --clock cpu to every run (solvers.flags)",
 }
 INSTANCE = {"--map", "--scen", "--agents"}  # the bench passes these per run, not per setting
 
