@@ -3,6 +3,8 @@
 
   gen-random-32x32   32x32 grid, 20% random obstacles, 120 scen rows
   gen-warehouse      41x23 warehouse: shelf blocks with aisles, 160 scen rows
+  gen-den            48x48 caves and rooms joined by narrow passages (like the Dragon Age
+                     den maps, e.g. den312d, but small and made here), 100 scen rows
 
 Usage: scripts/gen-instances.py [OUTDIR]   (default: maps/ of this checkout)
 Deterministic (fixed seeds, Python's own PRNG); only the largest connected component is kept
@@ -98,11 +100,37 @@ def warehouse_map():
     return g
 
 
+def den_map(seed):
+    """Cellular-automaton caves (47% walls, 4 smoothing rounds: a cell becomes a wall when 5
+    or more of its 8 neighbours are, free when 3 or fewer are, else stays), a solid border:
+    rooms of irregular shape joined by narrow passages, as in the game maps."""
+    rng = random.Random(seed)
+    n = 48
+    g = [['@' if rng.random() < 0.47 else '.' for _ in range(n)] for _ in range(n)]
+    for _ in range(4):
+        ng = [row[:] for row in g]
+        for r in range(n):
+            for c in range(n):
+                walls = 0
+                for dy in (-1, 0, 1):
+                    for dx in (-1, 0, 1):
+                        if dy == 0 and dx == 0:
+                            continue
+                        y, x = r + dy, c + dx
+                        walls += 1 if not (0 <= y < n and 0 <= x < n) or g[y][x] == '@' else 0
+                ng[r][c] = '@' if walls >= 5 else ('.' if walls <= 3 else g[r][c])
+        g = ng
+    for i in range(n):
+        g[0][i] = g[n - 1][i] = g[i][0] = g[i][n - 1] = '@'
+    return g
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     outdir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, '..', 'maps')
     write(outdir, 'gen-random-32x32', random_map(20241), 120, 7)
     write(outdir, 'gen-warehouse', warehouse_map(), 160, 11)
+    write(outdir, 'gen-den', den_map(312), 100, 13)
 
 
 if __name__ == '__main__':

@@ -23,6 +23,7 @@ file(GLOB _viewer_views CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/views/*.c
 add_library(weecbs_viewer_app STATIC
   app.cpp
   app_analysis.cpp
+  app_lessons.cpp
   app_link.cpp
   app_state.cpp
   app_ui.cpp
@@ -36,6 +37,12 @@ if(EMSCRIPTEN)
   target_compile_definitions(weecbs_viewer_app PRIVATE WEECBS_MAPS_DIR="/maps")
 else()
   target_compile_definitions(weecbs_viewer_app PRIVATE WEECBS_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+endif()
+# The course's lessons (docs/lessons.md): the repository's assets/lessons, /assets/lessons on the web.
+if(EMSCRIPTEN)
+  target_compile_definitions(weecbs_viewer_app PRIVATE WEECBS_LESSONS_DIR="/assets/lessons")
+else()
+  target_compile_definitions(weecbs_viewer_app PRIVATE WEECBS_LESSONS_DIR="${PROJECT_SOURCE_DIR}/assets/lessons")
 endif()
 
 # Everything platform/: window, main loop, GL readback, files, clipboard, fonts, the JS-facing
@@ -91,8 +98,9 @@ if(EMSCRIPTEN)
     "SHELL:-s EXPORTED_RUNTIME_METHODS=ccall,cwrap,FS,UTF8ToString,stringToUTF8,lengthBytesUTF8"
     "SHELL:-s EXPORTED_FUNCTIONS=_main,_malloc,_free,_weecbs_open_file,_weecbs_state_json,_weecbs_request_screenshot,_weecbs_exceptions_work,_weecbs_command,_weecbs_open_link,_weecbs_frame_stats,_weecbs_layout,_weecbs_build_info,_weecbs_bench_solve"
     "SHELL:--preload-file ${WEECBS_FONT_FILE}@/fonts/DejaVuSans.ttf"
-    "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/maps@/maps")
-  file(GLOB _bundled_maps CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/maps/*")
+    "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/maps@/maps"
+    "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/assets/lessons@/assets/lessons")
+  file(GLOB _bundled_maps CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/maps/*" "${PROJECT_SOURCE_DIR}/assets/lessons/*")
   set_property(TARGET weecbs-viewer APPEND PROPERTY LINK_DEPENDS "${WEECBS_FONT_FILE}" ${_bundled_maps})
   # emcc at -O2+ runs acorn through node, which lives in Debian's /usr/share/nodejs.
   set_property(TARGET weecbs-viewer PROPERTY RULE_LAUNCH_LINK

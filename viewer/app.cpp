@@ -1,5 +1,7 @@
 #include "app.hpp"
 
+#include "app_lessons.hpp"
+
 #include "model/exports.hpp"
 #include "model/file_names.hpp"
 #include "model/load_job.hpp"
@@ -94,6 +96,7 @@ App::App(const Options& options, platform::Host host) : host_(std::move(host)) {
   } else if (options.file) {
     open(*options.file);
   }
+  lessons_init(*this, options, host_);  // --lesson ID --lesson-step N
   if (state_.runs.empty() && !state_.job) state_.show_open = true;
 }
 

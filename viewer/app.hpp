@@ -12,6 +12,7 @@
 #include "platform/host.hpp"
 #include "platform/worker.hpp"
 #include "views/ct_view.hpp"
+#include "views/lessons_view.hpp"
 #include "views/map_view.hpp"
 #include "views/open_view.hpp"
 
@@ -52,6 +53,7 @@ struct AppState {
   bool scripted = false;  // --frames: jobs run to the end before the first frame
   double last_load_s = 0;
   AnalysisState analysis;  // replay, work balance, r sweep, compare, breakpoints (app_analysis.cpp)
+  LessonUi lessons;        // the course (app_lessons.cpp)
 };
 
 class App {

@@ -1,6 +1,7 @@
 #include "app_link.hpp"
 
 #include "app.hpp"
+#include "app_lessons.hpp"
 #include "model/file_names.hpp"
 #include "model/solver_flags.hpp"
 
@@ -133,6 +134,7 @@ std::string format_share_link(const ShareLink& l) {
 std::optional<std::string> share_link_of(const App& app) {
   const AppState& s = app.state();
   if (s.job) return std::nullopt;
+  if (std::string lesson = lesson_link_of(app); !lesson.empty()) return lesson;  // #lesson=ID&step=N
   const Run* r = app.active_run();
   if (!r) return s.error.empty() ? std::optional<std::string>("") : std::nullopt;
   if (!is_bundled_run(s, *r)) return std::string();
@@ -146,6 +148,7 @@ std::optional<std::string> share_link_of(const App& app) {
 }
 
 bool open_share_link(App& app, const std::string& text) {
+  if (is_lesson_link(text)) return open_lesson_link(app, text);  // #lesson=ID&step=N
   AppState& s = app.state();
   ShareLink l;
   std::string error;
@@ -231,6 +234,7 @@ bool app_command(App& app, const std::string& command) {
     return true;
   }
   if (verb == "solve") return app.start_solve();
+  if (verb == "lesson") return lesson_command(app, arg);  // next | back | answer N | open ID N | course
   if (verb == "agents") {
     int k = 0;
     if (!to_int(arg, k) || k < 1 || app.state().form.rows < 1) return false;

@@ -1,6 +1,7 @@
 // state_json(): the app's state as JSON for window.weecbsState() (browser tests) and for
 // debugging. Only plain reads; safe between frames.
 #include "app.hpp"
+#include "app_lessons.hpp"
 
 #include "json_text.hpp"
 #include "views/probe.hpp"
@@ -72,6 +73,7 @@ std::string App::state_json() const {
   std::string analysis;
   analysis_state_json(analysis);
   o.raw("analysis", analysis);
+  o.raw("lesson", lessons_state_json(*this));
   JsonObject ui;
   for (const auto& [name, rect] : probes()) {
     JsonObject b;

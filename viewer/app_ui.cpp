@@ -1,6 +1,7 @@
 // The app's frame: menus, the tiled panels, keys. Each panel is a view function reading the
 // active run; this file only places them and routes what they ask for.
 #include "app.hpp"
+#include "app_lessons.hpp"
 
 #include "model/describe.hpp"
 #include "model/file_names.hpp"
@@ -17,7 +18,7 @@
 namespace weecbs::viewer {
 namespace {
 
-enum Pane { kInspector, kStats, kMap, kTree, kOpen, kHelp, kAnalysis };
+enum Pane { kInspector, kStats, kMap, kTree, kOpen, kHelp, kAnalysis, kUnderLessons };
 
 const char* const kKeys[][2] = {
     {"n / p", "next / previous node in the order the solver chose them"},
@@ -31,6 +32,7 @@ const char* const kKeys[][2] = {
     {"s / S", "next / previous low-level search (in the order they ran; moves the CT node)"},
     {"j / k", "next / previous pop of the search (J / K: 100 pops)"},
     {"b / B", "next / previous breakpoint hit (Breakpoints panel)"},
+    {"PgUp / PgDn", "previous / next step of the open lesson (Lessons panel)"},
     {"mouse", "drag pans, wheel zooms (ctrl: x only, shift: y only), click selects"},
 };
 
@@ -43,7 +45,9 @@ void App::place(int pane, ImVec2 ds) {
   const float mid = std::max(200.0f, (ds.x - left) * 0.5f);
   const float hm = state_.analysis.show ? h * 0.52f : h;  // the analysis panel docks under the map and the tree
   ImVec2 pos, size;
+  if ((pane == kInspector || pane == kStats) && lessons_docked(*this)) pane = kUnderLessons;  // the Lessons panel is on top
   switch (pane) {
+    case kUnderLessons: pos = ImVec2(0, top + h * 0.58f), size = ImVec2(left, h * 0.42f); break;
     case kInspector: pos = ImVec2(0, top), size = ImVec2(left, h * 0.6f); break;
     case kStats: pos = ImVec2(0, top + h * 0.6f), size = ImVec2(left, h * 0.4f); break;
     case kMap: pos = ImVec2(left, top), size = ImVec2(mid, hm); break;
@@ -78,6 +82,7 @@ void App::frame() {
   if (Run* r = active_run()) advance_playback(*r, io.DeltaTime);
   draw_menu();
   draw_windows();
+  lessons_frame(*this);
   handle_keys();
   state_.relayout = false;
 }
@@ -129,6 +134,8 @@ void App::draw_menu() {
     ImGui::MenuItem("Stats", nullptr, &state_.show_stats);
     ImGui::MenuItem("Map", nullptr, &state_.show_map);
     ImGui::MenuItem("Constraint tree", nullptr, &state_.show_tree);
+    if (ImGui::MenuItem("Lessons", "PgUp / PgDn", state_.lessons.show))
+      state_.lessons.show = !state_.lessons.show, state_.lessons.start_screen = false, state_.relayout = true;
     ImGui::Separator();
     for (int i = 0; i < kPanels; ++i) {
       static const char* const titles[kPanels] = {"Low-level replay", "Work balance", "r sweep", "Compare runs", "Breakpoints"};

@@ -1,6 +1,7 @@
 // weecbs-viewer: parse options, build the app, hand it to the platform loop.
 #include "app.hpp"
 #include "app_link.hpp"
+#include "model/lesson.hpp"
 #include "options.hpp"
 #include "platform/run.hpp"
 
@@ -19,6 +20,13 @@ int main(int argc, char** argv) {
   if (parsed.options.help) {
     std::fputs(viewer::usage().c_str(), stdout);
     return 0;
+  }
+  if (parsed.options.list_lessons) {  // id<TAB>title<TAB>steps; a lesson that fails to load: its error, exit 2
+    std::vector<std::string> errors;
+    const auto lessons = viewer::load_lessons(viewer::lessons_dir(), &errors);
+    std::fputs(viewer::list_lessons_text(lessons).c_str(), stdout);
+    for (const std::string& e : errors) std::fprintf(stderr, "weecbs-viewer: %s\n", e.c_str());
+    return errors.empty() ? 0 : 2;
   }
 
   platform::RunConfig config;

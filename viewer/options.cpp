@@ -59,6 +59,8 @@ std::string usage() {
          "  --select-search N select low-level search N (and its CT node); --pop P its pop P (default: the last)\n"
          "  --sweep-r LIST    r sweep of the first run, e.g. inf,16,8,4,2 (--sweep-wh LIST: w_h values, default 4;\n"
          "                    --sweep-no-baseline: no EECBS row; --sweep-csv OUT.csv: write the table at the end)\n"
+         "  --lesson ID       open a lesson of the course (--lesson-step N: at its step N, 1-based)\n"
+         "  --list-lessons    print the lessons, id<TAB>title<TAB>steps, one a line, and exit\n"
          "  -h, --help        show this help\n";
 }
 
@@ -87,6 +89,17 @@ ParseResult parse_options(const std::vector<std::string>& args) {
 
     if (flag == "-h" || flag == "--help") {
       r.options.help = true;
+    } else if (flag == "--lesson") {
+      auto v = value();
+      if (!v || v->empty()) return fail("--lesson needs a lesson id (--list-lessons lists them)");
+      r.options.lesson = *v;
+    } else if (flag == "--lesson-step") {
+      auto v = value();
+      int n = 0;
+      if (!v || !parse_int(*v, n) || n < 1) return fail("--lesson-step needs a step number >= 1");
+      r.options.lesson_step = n;
+    } else if (flag == "--list-lessons") {
+      r.options.list_lessons = true;
     } else if (flag == "--print-state") {
       r.options.print_state = true;
     } else if (flag == "--screenshot") {
@@ -157,6 +170,7 @@ ParseResult parse_options(const std::vector<std::string>& args) {
     }
   }
   if (r.options.screenshot && !r.options.frames) r.options.frames = 5;
+  if (r.options.lesson_step && !r.options.lesson) return fail("--lesson-step needs --lesson ID");
   if (!r.options.solver_flags.empty()) {
     try {
       (void)parse_solver_flags(r.options.solver_flags);  // the CLI's checks, the CLI's messages

@@ -25,6 +25,10 @@ struct Options {
   bool sweep_no_baseline = false;           // --sweep-no-baseline: no EECBS (focal) first row
   std::optional<int> select_search;         // --select-search N: low-level search N (selects its CT node)
   std::optional<long long> pop;             // --pop P: pop P of that search (default: its last)
+  // lessons (docs/lessons.md)
+  std::optional<std::string> lesson;  // --lesson ID: open the lesson
+  std::optional<int> lesson_step;     // --lesson-step N: at its step N (1-based; default 1)
+  bool list_lessons = false;          // --list-lessons: print id<TAB>title<TAB>steps and exit
   bool help = false;
 };
 

@@ -10,6 +10,7 @@ add_executable(weecbs-viewer-tests
   test_breakpoints.cpp
   test_files.cpp
   test_headless.cpp
+  test_lessons.cpp
   test_model.cpp
   test_open.cpp
   test_options.cpp
@@ -41,3 +42,9 @@ add_test(NAME viewer.screenshot_xvfb
 set_tests_properties(viewer.screenshot_xvfb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 # the tests' recent-files list stays in the build tree, not in ~/.config
 set_tests_properties(viewer.cli.help viewer.cli.unknown_flag_exits_2 PROPERTIES ENVIRONMENT "WEECBS_CONFIG_DIR=${CMAKE_CURRENT_BINARY_DIR}/config")
+
+# The course's lessons against docs/lessons.schema.json, and --list-lessons (docs/lessons.md).
+add_test(NAME viewer.lessons_schema
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/lessons_schema_test.sh" $<TARGET_FILE:weecbs-viewer>
+          "${PROJECT_SOURCE_DIR}/docs/lessons.schema.json" "${PROJECT_SOURCE_DIR}/assets/lessons")
+set_tests_properties(viewer.lessons_schema PROPERTIES TIMEOUT 60)

@@ -44,8 +44,8 @@ endif()
 message(STATUS "web tests: testing ${_site}")
 # One Chromium per file, each under a minute: the page and its hooks (viewer), high DPI,
 # no WebGL2, files in and out (drop, picker, the four downloads, malformed files), shareable
-# links (the URL hash), localStorage, solving in the page (responsiveness, cancel).
-foreach(_t viewer hidpi nowebgl files share storage solve)
+# links (the URL hash), localStorage, solving in the page (responsiveness, cancel), the course.
+foreach(_t viewer hidpi nowebgl files share storage solve lessons)
   add_test(NAME web.${_t}
     COMMAND "${WEECBS_NODE}" --test "${CMAKE_CURRENT_SOURCE_DIR}/${_t}.test.mjs"
     WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -372,6 +372,11 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
   if (ui.show_conflicts) draw_conflicts(x, nd, cur, ui, t);
   ui.drawn_split_rectangle = ui.show_conflicts && draw_split_rectangle(x, d, nd.node);
   if (rc) draw_trail(x, run, *rc);
+  for (int32_t c : ui.marked_cells)  // a lesson's highlighted cells
+    if (c >= 0 && c < g.width * g.height) {
+      const ImVec2 p = x.corner(c);
+      dl->AddRect(ImVec2(p.x - 2, p.y - 2), ImVec2(p.x + x.cell + 2, p.y + x.cell + 2), IM_COL32(255, 220, 40, 255), 2, 0, std::max(2.5f, x.cell * 0.1f));
+    }
 
   // agents at time t
   ui.drawn_agents = 0;
@@ -426,6 +431,7 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
     }
   }
   if (f.clicked) cur.agent = hovered >= 0 && hovered != cur.agent ? hovered : -1;
+  if (f.clicked) ui.clicked_cell = ui.hovered_cell;
 }
 
 }  // namespace weecbs::viewer

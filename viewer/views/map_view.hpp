@@ -29,6 +29,8 @@ struct MapUi {
   int hovered_cell = -1;
   int drawn_agents = 0, drawn_path_points = 0;  // last frame (bench, tests)
   bool drawn_split_rectangle = false;            // last frame: the node's rectangle split outlined
+  std::vector<int32_t> marked_cells;  // highlighted by a lesson step
+  int clicked_cell = -1;              // the cell clicked this frame (a lesson's question reads and clears it)
 };
 
 // Draws into the current window: the scrubber row, then the canvas.

@@ -1,0 +1,311 @@
+// The course (docs/lessons.md): every lesson in assets/lessons passes the schema, every step
+// applies to the app without error and every expectation holds (so a lesson cannot silently
+// go wrong when the solver changes), every question's answer exists in the run it shows;
+// the schema's errors name the file and the field; progress, links, questions and keys.
+#include "app.hpp"
+#include "app_lessons.hpp"
+#include "app_link.hpp"
+#include "fixtures.hpp"
+#include "model/lesson.hpp"
+#include "options.hpp"
+#include "platform/headless.hpp"
+#include "views/probe.hpp"
+
+#include "weecbs/validate.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <functional>
+#include <map>
+
+using weecbs::platform::Headless;
+using namespace weecbs;
+using namespace weecbs::viewer;
+
+namespace {
+
+struct SettingsHost {
+  std::map<std::string, std::string> settings;
+  platform::Host host() {
+    platform::Host h;
+    h.load_setting = [this](const std::string& k) { return settings[k]; };
+    h.store_setting = [this](const std::string& k, const std::string& v) { settings[k] = v; };
+    return h;
+  }
+};
+
+Options scripted() {
+  Options o;
+  o.frames = 1;  // jobs run to the end at once
+  return o;
+}
+
+ImVec2 centre(const char* name) {
+  const auto& p = probes();
+  const auto it = p.find(name);
+  REQUIRE(it != p.end());
+  return ImVec2((it->second.min.x + it->second.max.x) / 2, (it->second.min.y + it->second.max.y) / 2);
+}
+
+// ImGui 1.86: a key is io.KeysDown[io.KeyMap[key]] (the SDL backend maps scancodes; here a free slot)
+void press(Headless& h, ImGuiKey key, const std::function<void()>& draw) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.KeyMap[key] = 300 + key;
+  io.KeysDown[300 + key] = true;
+  h.frame(draw);
+  io.KeysDown[300 + key] = false;
+  h.frame(draw);
+}
+
+std::string one_lesson(const std::string& steps_json, const std::string& extra = "") {
+  return "{\"id\":\"t\",\"title\":\"T\"" + extra + ",\"steps\":[" + steps_json + "]}";
+}
+
+std::string five(const std::string& first) {
+  std::string s = first;
+  for (int i = 0; i < 4; ++i) s += ",{\"title\":\"s\",\"text\":\"x\"}";
+  return s;
+}
+
+std::string parse_error(const std::string& text) {
+  Lesson l;
+  std::string err;
+  CHECK_FALSE(parse_lesson(text, "x.json", l, err));
+  return err;
+}
+
+}  // namespace
+
+TEST_CASE("lessons: the course loads: at least 9 lessons of 5 to 15 steps, all pass the schema", "[lessons]") {
+  std::vector<std::string> errors;
+  const std::vector<Lesson> lessons = load_lessons(lessons_dir(), &errors);
+  for (const std::string& e : errors) FAIL_CHECK(e);
+  CHECK(lessons.size() >= 9);
+  for (const Lesson& l : lessons) {
+    INFO(l.file);
+    CHECK(l.steps.size() >= 5);
+    CHECK(l.steps.size() <= 15);
+  }
+  const std::string list = list_lessons_text(lessons);
+  CHECK(list.rfind("cbs-basics\tMAPF and CBS\t", 0) == 0);
+}
+
+TEST_CASE("lessons: every step of every lesson applies, its expectations hold, its question's answer is in its run", "[lessons]") {
+  SettingsHost th;
+  App app(scripted(), th.host());
+  const LessonUi& L = app.state().lessons;
+  REQUIRE(L.errors.empty());
+  int steps = 0, expectations = 0, questions = 0;
+  for (size_t li = 0; li < L.lessons.size(); ++li) {
+    const Lesson& lesson = L.lessons[li];
+    for (size_t si = 0; si < lesson.steps.size(); ++si) {
+      INFO(lesson.file << " step " << si + 1 << " (" << lesson.steps[si].title << ")");
+      const LessonStep& s = lesson.steps[si];
+      REQUIRE(open_lesson_step(app, static_cast<int>(li), static_cast<int>(si)));
+      CHECK_FALSE(L.pending);
+      CHECK(app.state().error.empty());
+      CHECK(L.step_error.empty());  // the step's node / search / cells exist and every expectation holds
+      Run* run = app.active_run();
+      REQUIRE(run);
+      REQUIRE(run->data->finished);
+      // the solution the step shows passes the independent validator
+      if (run->data->result.status == Status::Solved && run->valid_node(run->data->solution_node)) {
+        std::vector<std::vector<int>> paths;
+        for (auto p : run->data->paths_at(run->data->solution_node)) paths.emplace_back(p.begin(), p.end());
+        const ValidationReport v = validate_solution(run->data->grid, run->data->starts, run->data->goals, paths, run->data->result.stats.cost);
+        CHECK(v.ok);
+      }
+      if (!s.expect.empty()) {
+        ++expectations;
+        CHECK(check_expectations(s, *run).empty());
+      }
+      const LessonQuestion& q = s.question;
+      if (q.kind != QuestionKind::None) ++questions;
+      if (q.kind == QuestionKind::Agent) CHECK(q.answer < run->data->agents());
+      if (q.kind == QuestionKind::Node) CHECK(run->valid_node(q.answer));
+      if (q.kind == QuestionKind::Cell) {
+        REQUIRE(run->data->grid.in_bounds(q.answer_row, q.answer_col));
+        CHECK(run->data->grid.free[run->data->grid.cell(q.answer_row, q.answer_col)]);
+      }
+      CHECK(lesson_link_of(app) == "lesson=" + lesson.id + "&step=" + std::to_string(si + 1));
+      ++steps;
+    }
+  }
+  CHECK(steps >= 45);
+  CHECK(expectations >= 20);
+  CHECK(questions >= 18);
+}
+
+TEST_CASE("lessons: schema errors name the file and the field", "[lessons]") {
+  const std::string ok_step = "{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\"}";
+  Lesson l;
+  std::string err;
+  CHECK(parse_lesson(one_lesson(five(ok_step)), "x.json", l, err));
+  CHECK(err.empty());
+  CHECK(l.steps.size() == 5);
+  CHECK(parse_error("{\"id\":\"t\",\n\"title\":}").find("x.json: parse error at line 2") != std::string::npos);
+  CHECK(parse_error(one_lesson(ok_step)).find("5 to 15 steps") != std::string::npos);
+  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instanse\":\"r-loop\"}"))).find("x.json: steps[0].instanse: unknown field") != std::string::npos);
+  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\"}"))).find("steps[0].instance: the first step must name an instance") != std::string::npos);
+  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\",\"question\":{\"kind\":\"choice\",\"prompt\":\"p\",\"choices\":[\"x\",\"y\"],"
+                                    "\"answer\":2,\"explain\":\"e\"}}")))
+            .find("steps[0].question.answer: must be the index") != std::string::npos);
+  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\",\"question\":{\"kind\":\"cell\",\"prompt\":\"p\",\"answer\":3,\"explain\":\"e\"}}")))
+            .find("steps[0].question.answer: must be [row, col]") != std::string::npos);
+  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\",\"expect\":{\"stats\":{\"hl_expandd\":1}}}")))
+            .find("steps[0].expect.stats.hl_expandd: not a Stats field") != std::string::npos);
+  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"see [x](step:9)\",\"instance\":\"r-loop\"}"))).find("link 'step:9': no such step") != std::string::npos);
+  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\",\"panel\":\"tree\"}"))).find("steps[0].panel: 'tree' is not one of") != std::string::npos);
+  CHECK(parse_error("{\"id\":\"Bad Id\",\"title\":\"T\",\"steps\":[]}").find("lesson.id") != std::string::npos);
+}
+
+TEST_CASE("lessons: an expectation that does not hold is reported", "[lessons]") {
+  SettingsHost th;
+  App app(scripted(), th.host());
+  REQUIRE(open_lesson_step(app, "cbs-basics", 2));
+  Run* run = app.active_run();
+  REQUIRE(run);
+  LessonStep s;
+  s.expect.node_cost = 999;
+  s.expect.split_cardinality = "semi";
+  s.expect.stats["hl_expanded"] = 77;
+  const std::string msg = check_expectations(s, *run);
+  CHECK(msg.find("node_cost: expected 999, got 12") != std::string::npos);
+  CHECK(msg.find("split_cardinality: expected semi, got cardinal") != std::string::npos);
+  CHECK(msg.find("stats.hl_expanded: expected 77, got 1") != std::string::npos);
+}
+
+TEST_CASE("lessons: markup tokens and link targets", "[lessons]") {
+  const auto t = parse_markup("A **bold move** and `--r inf`, see [step two](step:2).\nNext");
+  std::vector<std::string> words;
+  for (const auto& x : t) words.push_back(x.kind == MarkupToken::Break ? "|" : x.text);
+  CHECK(words == std::vector<std::string>{"A", "bold", "move", "and", "--r", "inf", ",", "see", "step", "two", ".", "|", "Next"});
+  CHECK(t[1].kind == MarkupToken::Bold);
+  CHECK(t[4].kind == MarkupToken::Code);
+  CHECK(t[8].kind == MarkupToken::Link);
+  CHECK(t[8].target == "step:2");
+  CHECK_FALSE(t[6].space_before);  // "," sticks to the code
+  std::string id;
+  int step = -1;
+  CHECK(parse_link_target("lesson:wf-r/3", id, step));
+  CHECK((id == "wf-r" && step == 2));
+  CHECK(parse_link_target("lesson:wf-r", id, step));
+  CHECK(step == 0);
+  CHECK_FALSE(parse_link_target("http://x", id, step));
+}
+
+TEST_CASE("lessons: options --lesson, --lesson-step, --list-lessons", "[lessons]") {
+  auto r = parse_options({"--lesson", "cbs-basics", "--lesson-step", "4"});
+  REQUIRE(r.ok());
+  CHECK(*r.options.lesson == "cbs-basics");
+  CHECK(*r.options.lesson_step == 4);
+  CHECK(parse_options({"--list-lessons"}).options.list_lessons);
+  CHECK_FALSE(parse_options({"--lesson-step", "2"}).ok());
+  CHECK_FALSE(parse_options({"--lesson", "x", "--lesson-step", "0"}).ok());
+  SettingsHost th;
+  Options o = scripted();
+  o.lesson = "cbs-basics";
+  o.lesson_step = 5;
+  App app(o, th.host());
+  CHECK(app.state().lessons.step == 4);
+  REQUIRE(app.active_run());
+  CHECK(app.active_run()->cursor.node == 1);
+  const std::string json = app.state_json();
+  CHECK(json.find("\"lesson\":{\"show\":true") != std::string::npos);
+  CHECK(json.find("\"id\":\"cbs-basics\"") != std::string::npos);
+  CHECK(json.find("\"step\":5") != std::string::npos);
+  CHECK(json.find("\"question\":{\"kind\":\"node\",\"attempts\":0") != std::string::npos);
+  Options bad = scripted();
+  bad.lesson = "no-such-lesson";
+  App app2(bad, th.host());
+  CHECK(app2.state().error.find("lesson 'no-such-lesson': no such lesson") != std::string::npos);
+  Options bad_step = scripted();
+  bad_step.lesson = "cbs-basics";
+  bad_step.lesson_step = 99;
+  App app3(bad_step, th.host());
+  CHECK(app3.state().error.find("step 99: it has steps 1..") != std::string::npos);
+}
+
+TEST_CASE("lessons: answers, progress kept across a restart, links and commands", "[lessons]") {
+  SettingsHost th;
+  {
+    App app(scripted(), th.host());
+    CHECK(app.state().lessons.show);  // the start screen offers the course
+    REQUIRE(open_share_link(app, "#lesson=cbs-basics&step=2"));
+    const LessonUi& L = app.state().lessons;
+    CHECK(L.step == 1);
+    CHECK(share_link_of(app).value_or("") == "lesson=cbs-basics&step=2");
+    CHECK(app_command(app, "lesson answer 0"));  // wrong: 6 is one agent's cost
+    CHECK(L.attempts == 1);
+    CHECK_FALSE(L.correct);
+    CHECK(th.settings["lessons"] == "cbs-basics\t.v.......\n");
+    CHECK(app_command(app, "lesson answer 1"));  // right: 12
+    CHECK(L.correct);
+    CHECK(th.settings["lessons"] == "cbs-basics\t.q.......\n");
+    CHECK(app_command(app, "lesson next"));
+    CHECK(L.step == 2);
+    CHECK(L.attempts == 0);
+    CHECK(app_command(app, "lesson back"));
+    CHECK(app_command(app, "lesson open cbs-basics 9"));
+    CHECK(app.state_json().find("\"step\":9") != std::string::npos);
+    CHECK_FALSE(open_share_link(app, "#lesson=cbs-basics&step=x"));
+    CHECK(app.state().error.find("link: step must be") != std::string::npos);
+  }
+  App again(scripted(), th.host());
+  const LessonUi& L = again.state().lessons;
+  const Lesson& first = L.lessons.front();
+  CHECK(L.progress.is_answered(first, 1));
+  CHECK(L.progress.is_seen(first, 2));
+  CHECK_FALSE(L.progress.is_seen(first, 3));
+  CHECK(L.progress.seen_count(first) == 3);
+  CHECK(again.state_json().find("\"progress\":{\"cbs-basics\":\".qv.....v\"}") != std::string::npos);
+}
+
+TEST_CASE("lessons: the panel: Next, a choice, a cell and a node clicked, Page Down", "[lessons]") {
+  SettingsHost th;
+  App app(scripted(), th.host());
+  Headless h;
+  auto draw = [&] { app.frame(); };
+  h.frame(draw);
+  h.frame(draw);
+  h.click(centre("lesson_start"), draw);  // the start screen's "Start the course"
+  const LessonUi& L = app.state().lessons;
+  CHECK(L.lesson == 0);
+  CHECK(L.step == 0);
+  h.frame(draw);
+  h.click(centre("lesson_choice_2"), draw);  // wrong
+  CHECK(L.attempts == 1);
+  CHECK_FALSE(L.correct);
+  h.click(centre("lesson_choice_1"), draw);  // right
+  CHECK(L.correct);
+  h.click(centre("lesson_next"), draw);
+  CHECK(L.step == 1);
+  h.frame(draw);
+  h.click(centre("lesson_next"), draw);
+  CHECK(L.step == 2);  // "click the cell where they collide": (3,3)
+  h.frame(draw);
+  h.frame(draw);
+  Run* run = app.active_run();
+  REQUIRE(run);
+  const LoadedRun& lr = app.state().runs[app.state().active];
+  const auto& map = probes().at("map_canvas");
+  h.click(lr.map.pz.to_screen(map.min, 1.5f, 3.5f), draw);  // (3,1): wrong
+  CHECK(L.attempts == 1);
+  CHECK_FALSE(L.correct);
+  CHECK(L.attempt_text == "cell (3,1)");
+  h.click(lr.map.pz.to_screen(map.min, 3.5f, 3.3f), draw);  // the centre (3,3), off the agents' middle
+  CHECK(L.attempts == 2);
+  CHECK(L.correct);
+  // Page Down twice: step 5, "click the root"
+  press(h, ImGuiKey_PageDown, draw);
+  CHECK(L.step == 3);
+  press(h, ImGuiKey_PageDown, draw);
+  CHECK(L.step == 4);
+  run = app.active_run();
+  CHECK(run->cursor.node == 1);
+  select_node(*run, 0);  // as a click on the root does
+  h.frame(draw);
+  CHECK(L.correct);
+  CHECK(L.attempt_text == "node 0");
+  CHECK(th.settings["lessons"] == "cbs-basics\tq.qvq....\n");
+}

@@ -1,0 +1,389 @@
+#include "app_lessons.hpp"
+
+#include "app.hpp"
+#include "app_link.hpp"
+#include "json_text.hpp"
+#include "model/replay.hpp"
+#include "options.hpp"
+#include "views/lessons_view.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
+namespace weecbs::viewer {
+namespace {
+
+void save_progress(LessonUi& L) {
+  if (L.store) L.store("lessons", L.progress.text());
+}
+
+int lesson_index(const LessonUi& L, const std::string& id) {
+  for (size_t i = 0; i < L.lessons.size(); ++i)
+    if (L.lessons[i].id == id) return static_cast<int>(i);
+  return -1;
+}
+
+int first_unseen(const LessonUi& L, int lesson) {
+  const Lesson& l = L.lessons[lesson];
+  for (int i = 0; i < static_cast<int>(l.steps.size()); ++i)
+    if (!L.progress.is_seen(l, i)) return i;
+  return 0;
+}
+
+// The step's run: its own instance, k and flags, else those of the nearest earlier step that names one.
+const LessonStep& run_step(const Lesson& l, int step) {
+  for (int i = step; i > 0; --i)
+    if (!l.steps[i].instance.empty()) return l.steps[i];
+  return l.steps[0];
+}
+
+// The step's run is there: select its node, time, search and pop; highlights; panel.
+void finish_step(App& app) {
+  AppState& S = app.state();
+  LessonUi& L = S.lessons;
+  L.pending = false;
+  const LessonStep* s = L.current_step();
+  Run* r = app.active_run();
+  if (!s || !r) return;
+  LoadedRun& lr = S.runs[S.active];
+  const TraceData& d = *r->data;
+  std::string err;
+  const int node = s->node >= 0 ? s->node : (d.solution_node >= 0 ? d.solution_node : 0);
+  if (r->valid_node(node)) select_node(*r, node);
+  else if (r->nodes() > 0 || s->node >= 0) err += "node " + std::to_string(node) + ": the run has nodes 0.." + std::to_string(r->nodes() - 1) + "\n";
+  r->playback.playing = false;
+  r->cursor.agent = -1;
+  r->cursor.t = 0;
+  lr.map.marked_cells.clear();
+  if (s->search >= 0 && r->valid_node(node)) {
+    const auto& searches = d.nodes[node].searches;
+    if (s->search < static_cast<int>(searches.size())) select_search(*r, searches[s->search], s->pop);
+    else err += "search " + std::to_string(s->search) + ": node " + std::to_string(node) + " ran " + std::to_string(searches.size()) + " searches\n";
+  }
+  if (s->split && r->valid_node(node)) {
+    const TraceNode& n = d.nodes[node];
+    if (n.has_split) {
+      r->cursor.t = n.split.t;
+      r->cursor.agent = n.split.a1;
+      if (n.split.cell1 >= 0) lr.map.marked_cells.push_back(n.split.cell1);
+      if (n.split.cell2 >= 0) lr.map.marked_cells.push_back(n.split.cell2);
+    } else {
+      err += "node " + std::to_string(node) + " was not split (split: true)\n";
+    }
+  }
+  if (s->time >= 0) r->cursor.t = std::clamp(s->time, 0.0, static_cast<double>(r->node_detail().makespan));
+  if (s->agent >= 0) {
+    if (s->agent < d.agents()) r->cursor.agent = s->agent;
+    else err += "agent " + std::to_string(s->agent) + ": the run has " + std::to_string(d.agents()) + " agents\n";
+  }
+  for (const auto& [row, col] : s->cells) {
+    if (d.grid.in_bounds(row, col)) lr.map.marked_cells.push_back(d.grid.cell(row, col));
+    else err += "cell (" + std::to_string(row) + "," + std::to_string(col) + ") is off the map\n";
+  }
+  // the panel: the Inspector or the Stats under the lesson, or an analysis panel under the map
+  Panel p = Panel::Replay;
+  if (parse_panel(s->panel, p)) {
+    if (!s->sweep_r.empty()) std::snprintf(S.analysis.sweep.rs, sizeof S.analysis.sweep.rs, "%s", s->sweep_r.c_str());
+    if (!s->sweep_wh.empty()) std::snprintf(S.analysis.sweep.whs, sizeof S.analysis.sweep.whs, "%s", s->sweep_wh.c_str());
+    app.open_panel(p);
+  } else if (S.analysis.show) {
+    S.analysis.show = false;
+    S.relayout = true;
+  }
+  const bool stats = s->panel == "stats";
+  if (S.show_stats != stats || S.show_inspector == stats) S.relayout = true;
+  S.show_stats = stats;
+  S.show_inspector = !stats;
+  S.show_map = S.show_tree = true;
+  L.base_agent = r->cursor.agent;
+  L.base_node = r->cursor.node;
+  L.step_error = err + check_expectations(*s, *r);
+  if (!L.step_error.empty() && L.step_error.back() == '\n') L.step_error.pop_back();
+}
+
+void attempt(LessonUi& L, bool right, std::string what) {
+  const Lesson* l = L.current();
+  ++L.attempts;
+  L.correct = right;
+  L.attempt_text = std::move(what);
+  if (right && l) {
+    L.progress.answered(*l, L.step);
+    save_progress(L);
+  }
+}
+
+void answer_choice(LessonUi& L, int choice) {
+  const LessonStep* s = L.current_step();
+  if (!s || s->question.kind != QuestionKind::Choice || choice < 0 || choice >= static_cast<int>(s->question.choices.size())) return;
+  attempt(L, choice == s->question.answer, std::string(1, static_cast<char>('A' + choice)));
+}
+
+// clicks that answer an agent / node / cell question
+void watch_clicks(App& app) {
+  AppState& S = app.state();
+  LessonUi& L = S.lessons;
+  const LessonStep* s = L.current_step();
+  Run* r = app.active_run();
+  if (!s || !r || L.pending || S.job) return;
+  const LessonQuestion& q = s->question;
+  if (q.kind == QuestionKind::Agent && r->cursor.agent != L.base_agent) {
+    L.base_agent = r->cursor.agent;
+    if (r->cursor.agent >= 0) attempt(L, r->cursor.agent == q.answer, "agent " + std::to_string(r->cursor.agent));
+  }
+  if (q.kind == QuestionKind::Node && r->cursor.node != L.base_node) {
+    L.base_node = r->cursor.node;
+    attempt(L, r->cursor.node == q.answer, "node " + std::to_string(r->cursor.node));
+  }
+  MapUi& mu = S.runs[S.active].map;
+  if (q.kind == QuestionKind::Cell && mu.clicked_cell >= 0) {
+    const Grid& g = r->data->grid;
+    const int c = mu.clicked_cell;
+    attempt(L, g.row(c) == q.answer_row && g.col(c) == q.answer_col, "cell (" + std::to_string(g.row(c)) + "," + std::to_string(g.col(c)) + ")");
+  }
+  mu.clicked_cell = -1;
+}
+
+bool go_next(App& app) {
+  LessonUi& L = app.state().lessons;
+  const Lesson* l = L.current();
+  if (!l) return false;
+  if (L.step + 1 < static_cast<int>(l->steps.size())) return open_lesson_step(app, L.lesson, L.step + 1);
+  if (L.lesson + 1 < static_cast<int>(L.lessons.size())) return open_lesson_step(app, L.lesson + 1, 0);
+  return false;
+}
+
+bool go_back(App& app) {
+  LessonUi& L = app.state().lessons;
+  return L.current() && L.step > 0 && open_lesson_step(app, L.lesson, L.step - 1);
+}
+
+bool follow(App& app, const std::string& target) {
+  LessonUi& L = app.state().lessons;
+  std::string id;
+  int step = -1;
+  if (!parse_link_target(target, id, step)) return false;
+  if (id.empty()) return open_lesson_step(app, L.lesson, step);
+  return open_lesson_step(app, id, std::max(step, 0));
+}
+
+}  // namespace
+
+bool lessons_init(App& app, const Options& o, const platform::Host& host) {
+  AppState& S = app.state();
+  LessonUi& L = S.lessons;
+  L.lessons = load_lessons(lessons_dir(), &L.errors);
+  for (const std::string& e : L.errors) std::fprintf(stderr, "weecbs-viewer: %s\n", e.c_str());
+  if (host.load_setting) L.progress.parse(host.load_setting("lessons"));
+  L.store = host.store_setting;
+  // the start screen offers the course beside the bundled instances
+  L.show = L.start_screen = S.runs.empty() && !S.job && !o.file && o.solver_flags.empty();
+  if (!o.lesson) return true;
+  return open_lesson_step(app, *o.lesson, o.lesson_step.value_or(1) - 1);
+}
+
+bool open_lesson_step(App& app, const std::string& id, int step) {
+  AppState& S = app.state();
+  const int i = lesson_index(S.lessons, id);
+  if (i < 0) {
+    std::string known;
+    for (const Lesson& l : S.lessons.lessons) known += (known.empty() ? "" : ", ") + l.id;
+    S.error = "lesson '" + id + "': no such lesson (" + (known.empty() ? std::string("none loaded from ") + lessons_dir() : known) + ")";
+    std::fprintf(stderr, "weecbs-viewer: %s\n", S.error.c_str());
+    return false;
+  }
+  return open_lesson_step(app, i, step);
+}
+
+bool open_lesson_step(App& app, int lesson, int step) {
+  AppState& S = app.state();
+  LessonUi& L = S.lessons;
+  if (lesson < 0 || lesson >= static_cast<int>(L.lessons.size())) return false;
+  const Lesson& l = L.lessons[lesson];
+  if (step < 0 || step >= static_cast<int>(l.steps.size())) {
+    S.error = "lesson '" + l.id + "': step " + std::to_string(step + 1) + ": it has steps 1.." + std::to_string(l.steps.size());
+    std::fprintf(stderr, "weecbs-viewer: %s\n", S.error.c_str());
+    return false;
+  }
+  if (L.lesson != lesson) S.relayout = true;  // the panel docks
+  L.show = true;
+  L.start_screen = false;
+  L.lesson = lesson;
+  L.step = step;
+  L.attempts = 0;
+  L.correct = false;
+  L.attempt_text.clear();
+  L.step_error.clear();
+  L.progress.seen(l, step);
+  save_progress(L);
+  const LessonStep& rs = run_step(l, step);
+  ShareLink link;
+  link.instance = rs.instance;
+  link.k = rs.k;
+  link.flags = rs.flags;
+  L.pending = true;
+  if (S.job) {  // e.g. the previous step's solve: this step wins
+    app.cancel_job();
+    app.wait_for_job();
+  }
+  if (!open_share_link(app, format_share_link(link))) {
+    L.pending = false;
+    L.step_error = S.error;
+    return false;
+  }
+  if (!S.job) finish_step(app);
+  return true;
+}
+
+bool lessons_docked(const App& app) {
+  const AppState& S = app.state();
+  return S.lessons.show && !S.runs.empty();
+}
+
+void lessons_frame(App& app) {
+  AppState& S = app.state();
+  LessonUi& L = S.lessons;
+  if (L.pending && !S.job) finish_step(app);
+  if (L.start_screen && !S.runs.empty()) {  // a run opened from the start screen: the course gives way
+    L.start_screen = false;
+    if (!L.current()) L.show = false;
+  }
+  watch_clicks(app);
+  ImGuiIO& io = ImGui::GetIO();
+  if (L.current() && !io.WantTextInput) {
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown), false)) go_next(app);
+    else if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageUp), false)) go_back(app);
+  }
+  if (!L.show) return;
+  const ImVec2 ds = io.DisplaySize;
+  const float top = ImGui::GetFrameHeight(), h = ds.y - top;
+  const float left = std::clamp(ds.x * 0.27f, 260.0f, 430.0f);
+  const ImGuiCond cond = S.relayout ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  if (lessons_docked(app)) {
+    ImGui::SetNextWindowPos(ImVec2(0, top), cond);
+    ImGui::SetNextWindowSize(ImVec2(left, h * 0.58f), cond);
+  } else {
+    // the start screen: beside the Open panel, below where an error shows
+    ImGui::SetNextWindowPos(ImVec2(left + 20, top + h * 0.3f), cond);
+    ImGui::SetNextWindowSize(ImVec2(std::min(560.0f, ds.x - left - 40), h * 0.62f), cond);
+  }
+  bool open = true;
+  if (ImGui::Begin("Lessons###lessons", &open)) {
+    const LessonActions a = draw_lessons_view(L, S.job != nullptr);
+    ImGui::End();
+    if (a.start_course && !L.lessons.empty()) {
+      int li = 0;  // the first lesson not finished
+      while (li + 1 < static_cast<int>(L.lessons.size()) && L.progress.seen_count(L.lessons[li]) == static_cast<int>(L.lessons[li].steps.size())) ++li;
+      open_lesson_step(app, li, first_unseen(L, li));
+    }
+    if (a.open_lesson >= 0) open_lesson_step(app, a.open_lesson, first_unseen(L, a.open_lesson));
+    if (a.course) L.lesson = -1, L.step = -1, S.relayout = true;
+    if (a.next) go_next(app);
+    if (a.back) go_back(app);
+    if (a.choice >= 0) answer_choice(L, a.choice);
+    if (!a.link.empty()) follow(app, a.link);
+  } else {
+    ImGui::End();
+  }
+  if (!open) L.show = false, S.relayout = true;
+}
+
+bool is_lesson_link(const std::string& text) {
+  const std::string t = !text.empty() && text[0] == '#' ? text.substr(1) : text;
+  return t.rfind("lesson=", 0) == 0 || t.find("&lesson=") != std::string::npos;
+}
+
+bool open_lesson_link(App& app, const std::string& text) {
+  std::string t = !text.empty() && text[0] == '#' ? text.substr(1) : text;
+  std::string id;
+  int step = 1;
+  size_t pos = 0;
+  while (pos <= t.size()) {
+    size_t amp = t.find('&', pos);
+    if (amp == std::string::npos) amp = t.size();
+    const std::string part = t.substr(pos, amp - pos);
+    pos = amp + 1;
+    const size_t eq = part.find('=');
+    if (eq == std::string::npos) continue;
+    const std::string key = part.substr(0, eq), value = part.substr(eq + 1);
+    if (key == "lesson") id = value;
+    if (key == "step") {
+      char* end = nullptr;
+      const long v = std::strtol(value.c_str(), &end, 10);
+      if (value.empty() || *end || v < 1 || v > 1000) return app.state().error = "link: step must be a step number >= 1, not '" + value + "'", false;
+      step = static_cast<int>(v);
+    }
+  }
+  const LessonUi& L = app.state().lessons;
+  if (L.current() && L.current()->id == id && L.step == step - 1) return true;  // already there (the page rewrote the hash)
+  return open_lesson_step(app, id, step - 1);
+}
+
+std::string lesson_link_of(const App& app) {
+  const LessonUi& L = app.state().lessons;
+  if (!L.show || !L.current_step()) return "";
+  return "lesson=" + L.current()->id + "&step=" + std::to_string(L.step + 1);
+}
+
+bool lesson_command(App& app, const std::string& arg) {
+  LessonUi& L = app.state().lessons;
+  const size_t sp = arg.find(' ');
+  const std::string verb = arg.substr(0, sp), rest = sp == std::string::npos ? "" : arg.substr(sp + 1);
+  if (verb == "next") return go_next(app);
+  if (verb == "back") return go_back(app);
+  if (verb == "course") return L.lesson = -1, L.step = -1, L.show = true, true;
+  if (verb == "answer") {
+    if (!L.current_step() || rest.empty()) return false;
+    answer_choice(L, std::atoi(rest.c_str()));
+    return L.attempts > 0;
+  }
+  if (verb == "open") {
+    const size_t s2 = rest.find(' ');
+    const int step = s2 == std::string::npos ? 1 : std::atoi(rest.c_str() + s2 + 1);
+    return open_lesson_step(app, rest.substr(0, s2), step - 1);
+  }
+  return false;
+}
+
+std::string lessons_state_json(const App& app) {
+  const LessonUi& L = app.state().lessons;
+  JsonObject o;
+  o.raw("show", L.show ? "true" : "false");
+  o.num("count", static_cast<double>(L.lessons.size()));
+  const Lesson* l = L.current();
+  const LessonStep* s = L.current_step();
+  if (l && s) {
+    o.str("id", l->id);
+    o.str("title", l->title);
+    o.num("step", L.step + 1);
+    o.num("steps", static_cast<double>(l->steps.size()));
+    o.str("step_title", s->title);
+    o.raw("pending", L.pending ? "true" : "false");
+    o.str("error", L.step_error);
+    if (s->question.kind != QuestionKind::None) {
+      static const char* const kinds[] = {"none", "choice", "agent", "cell", "node"};
+      JsonObject q;
+      q.str("kind", kinds[static_cast<int>(s->question.kind)]);
+      q.num("attempts", L.attempts);
+      q.raw("correct", L.attempts > 0 && L.correct ? "true" : "false");
+      q.raw("answered", L.progress.is_answered(*l, L.step) ? "true" : "false");
+      q.str("last", L.attempt_text);
+      o.raw("question", q.text());
+    } else {
+      o.raw("question", "null");
+    }
+  } else {
+    o.raw("id", "null");
+  }
+  JsonObject p;
+  for (const auto& [id, marks] : L.progress.steps) p.str(id, marks);
+  o.raw("progress", p.text());
+  std::string errors = "[";
+  for (size_t i = 0; i < L.errors.size(); ++i) errors += (i ? "," : "") + json_quote(L.errors[i]);
+  o.raw("load_errors", errors + "]");
+  return o.text();
+}
+
+}  // namespace weecbs::viewer

@@ -1,0 +1,548 @@
+#include "model/lesson.hpp"
+
+#include "model/file_names.hpp"
+
+#include "weecbs/conflict.hpp"
+#include "weecbs/ct_node.hpp"
+#include "weecbs/stats.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <dirent.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#ifndef WEECBS_LESSONS_DIR
+#define WEECBS_LESSONS_DIR "assets/lessons"
+#endif
+
+namespace weecbs::viewer {
+namespace {
+
+using nlohmann::json;
+
+struct Checker {
+  std::string file;
+  std::string error;
+  bool fail(const std::string& where, const std::string& what) {
+    if (error.empty()) error = file + ": " + where + ": " + what;
+    return false;
+  }
+  // only these keys (a typo is an error, not a silently ignored field)
+  bool keys(const json& o, const std::string& where, std::initializer_list<const char*> allowed) {
+    if (!o.is_object()) return fail(where, "must be an object");
+    for (auto it = o.begin(); it != o.end(); ++it) {
+      bool ok = false;
+      for (const char* a : allowed) ok = ok || it.key() == a;
+      if (!ok) {
+        std::string list;
+        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+        return fail(where + "." + it.key(), "unknown field (allowed: " + list + ")");
+      }
+    }
+    return true;
+  }
+  bool str(const json& o, const char* key, const std::string& where, std::string& out, bool required) {
+    if (!o.contains(key)) return required ? fail(where + "." + key, "required") : true;
+    if (!o[key].is_string()) return fail(where + "." + key, "must be a string");
+    out = o[key].get<std::string>();
+    if (required && out.empty()) return fail(where + "." + key, "must not be empty");
+    return true;
+  }
+  template <class T>
+  bool integer(const json& o, const char* key, const std::string& where, T& out, long long lo, long long hi = (1ll << 40)) {
+    if (!o.contains(key)) return true;
+    if (!o[key].is_number_integer()) return fail(where + "." + key, "must be an integer");
+    const long long v = o[key].get<long long>();
+    if (v < lo || v > hi) return fail(where + "." + key, "must be in " + std::to_string(lo) + ".." + std::to_string(hi));
+    out = static_cast<T>(v);
+    return true;
+  }
+  bool opt_int(const json& o, const char* key, const std::string& where, std::optional<long long>& out) {
+    if (!o.contains(key)) return true;
+    long long v = 0;
+    if (!integer(o, key, where, v, -(1ll << 40))) return false;
+    out = v;
+    return true;
+  }
+  bool opt_str(const json& o, const char* key, const std::string& where, std::optional<std::string>& out, std::initializer_list<const char*> one_of) {
+    if (!o.contains(key)) return true;
+    std::string v;
+    if (!str(o, key, where, v, true)) return false;
+    bool ok = false;
+    std::string list;
+    for (const char* x : one_of) ok = ok || v == x, list += std::string(list.empty() ? "" : ", ") + x;
+    if (!ok) return fail(where + "." + key, "'" + v + "' is not one of " + list);
+    out = v;
+    return true;
+  }
+};
+
+const char* const kStatsFields[] = {"hl_expanded", "hl_generated", "ll_calls", "ll_expanded", "bypasses", "cardinal", "semi", "non", "target_splits",
+                                    "corridor_splits", "rectangle_splits", "from_cleanup", "from_open", "from_focal", "root_cost", "root_lb"};
+
+long long stats_field(const Stats& s, const std::string& f) {
+  if (f == "hl_expanded") return s.hl_expanded;
+  if (f == "hl_generated") return s.hl_generated;
+  if (f == "ll_calls") return s.ll_calls;
+  if (f == "ll_expanded") return s.ll_expanded;
+  if (f == "bypasses") return s.bypasses;
+  if (f == "cardinal") return s.cardinal;
+  if (f == "semi") return s.semi;
+  if (f == "non") return s.non;
+  if (f == "target_splits") return s.target_splits;
+  if (f == "corridor_splits") return s.corridor_splits;
+  if (f == "rectangle_splits") return s.rectangle_splits;
+  if (f == "from_cleanup") return s.from_cleanup;
+  if (f == "from_open") return s.from_open;
+  if (f == "from_focal") return s.from_focal;
+  if (f == "root_cost") return s.root_cost;
+  if (f == "root_lb") return s.root_lb;
+  return -1;
+}
+
+const char* node_status_name(NodeStatus s) {
+  switch (s) {
+    case NodeStatus::Open: return "open";
+    case NodeStatus::Expanded: return "expanded";
+    case NodeStatus::Infeasible: return "infeasible";
+    case NodeStatus::Discarded: return "discarded";
+  }
+  return "open";
+}
+
+bool parse_question(Checker& c, const json& q, const std::string& w, LessonQuestion& out) {
+  if (!c.keys(q, w, {"kind", "prompt", "choices", "answer", "explain"})) return false;
+  std::string kind;
+  if (!c.str(q, "kind", w, kind, true) || !c.str(q, "prompt", w, out.prompt, true) || !c.str(q, "explain", w, out.explain, true)) return false;
+  if (!q.contains("answer")) return c.fail(w + ".answer", "required");
+  const json& a = q["answer"];
+  if (kind == "choice") {
+    out.kind = QuestionKind::Choice;
+    if (!q.contains("choices") || !q["choices"].is_array() || q["choices"].size() < 2 || q["choices"].size() > 6)
+      return c.fail(w + ".choices", "a choice question needs 2 to 6 choices");
+    for (const json& x : q["choices"]) {
+      if (!x.is_string() || x.get<std::string>().empty()) return c.fail(w + ".choices", "every choice must be a non-empty string");
+      out.choices.push_back(x.get<std::string>());
+    }
+    if (!a.is_number_integer() || a.get<long long>() < 0 || a.get<long long>() >= static_cast<long long>(out.choices.size()))
+      return c.fail(w + ".answer", "must be the index (0-based) of one of the choices");
+    out.answer = a.get<int>();
+  } else if (kind == "agent" || kind == "node") {
+    out.kind = kind == "agent" ? QuestionKind::Agent : QuestionKind::Node;
+    if (q.contains("choices")) return c.fail(w + ".choices", "only a choice question has choices");
+    if (!a.is_number_integer() || a.get<long long>() < 0 || a.get<long long>() > 1000000) return c.fail(w + ".answer", "must be an " + kind + " id >= 0");
+    out.answer = a.get<int>();
+  } else if (kind == "cell") {
+    out.kind = QuestionKind::Cell;
+    if (q.contains("choices")) return c.fail(w + ".choices", "only a choice question has choices");
+    if (!a.is_array() || a.size() != 2 || !a[0].is_number_integer() || !a[1].is_number_integer() || a[0].get<int>() < 0 || a[1].get<int>() < 0)
+      return c.fail(w + ".answer", "must be [row, col]");
+    out.answer_row = a[0].get<int>();
+    out.answer_col = a[1].get<int>();
+  } else {
+    return c.fail(w + ".kind", "'" + kind + "' is not one of choice, agent, cell, node");
+  }
+  return true;
+}
+
+bool parse_expect(Checker& c, const json& e, const std::string& w, LessonExpect& out) {
+  if (!c.keys(e, w,
+              {"status", "cost", "lb", "nodes", "infeasible_nodes", "bypass_nodes", "stats", "node_cost", "node_lb", "node_conflicts", "node_status",
+               "split_type", "split_cardinality", "children_cost"}))
+    return false;
+  if (!c.opt_str(e, "status", w, out.status, {"solved", "timeout", "no_solution", "node_limit", "memory", "cancelled"})) return false;
+  if (!c.opt_int(e, "cost", w, out.cost) || !c.opt_int(e, "lb", w, out.lb) || !c.opt_int(e, "nodes", w, out.nodes) ||
+      !c.opt_int(e, "infeasible_nodes", w, out.infeasible_nodes) || !c.opt_int(e, "bypass_nodes", w, out.bypass_nodes) ||
+      !c.opt_int(e, "node_cost", w, out.node_cost) || !c.opt_int(e, "node_lb", w, out.node_lb) || !c.opt_int(e, "node_conflicts", w, out.node_conflicts))
+    return false;
+  if (!c.opt_str(e, "node_status", w, out.node_status, {"open", "expanded", "infeasible", "discarded"})) return false;
+  if (!c.opt_str(e, "split_type", w, out.split_type, {"vertex", "edge", "target", "corridor", "rectangle", "none"})) return false;
+  if (!c.opt_str(e, "split_cardinality", w, out.split_cardinality, {"cardinal", "semi", "non"})) return false;
+  if (e.contains("stats")) {
+    const json& s = e["stats"];
+    if (!s.is_object()) return c.fail(w + ".stats", "must be an object of Stats fields");
+    for (auto it = s.begin(); it != s.end(); ++it) {
+      bool known = false;
+      for (const char* f : kStatsFields) known = known || it.key() == f;
+      if (!known) return c.fail(w + ".stats." + it.key(), "not a Stats field (hl_expanded, hl_generated, ll_calls, bypasses, from_focal, ...)");
+      if (!it.value().is_number_integer()) return c.fail(w + ".stats." + it.key(), "must be an integer");
+      out.stats[it.key()] = it.value().get<long long>();
+    }
+  }
+  if (e.contains("children_cost")) {
+    const json& a = e["children_cost"];
+    if (!a.is_array()) return c.fail(w + ".children_cost", "must be an array of integers");
+    std::vector<long long> v;
+    for (const json& x : a) {
+      if (!x.is_number_integer()) return c.fail(w + ".children_cost", "must be an array of integers");
+      v.push_back(x.get<long long>());
+    }
+    out.children_cost = v;
+  }
+  return true;
+}
+
+bool parse_step(Checker& c, const json& s, const std::string& w, LessonStep& out) {
+  if (!c.keys(s, w,
+              {"title", "text", "instance", "k", "flags", "node", "time", "search", "pop", "panel", "sweep_r", "sweep_wh", "agent", "cells", "split",
+               "question", "expect"}))
+    return false;
+  if (!c.str(s, "title", w, out.title, true) || !c.str(s, "text", w, out.text, true)) return false;
+  if (!c.str(s, "instance", w, out.instance, false) || !c.str(s, "flags", w, out.flags, false)) return false;
+  if (!c.integer(s, "k", w, out.k, 1, 100000) || !c.integer(s, "search", w, out.search, 0, 1000000) || !c.integer(s, "pop", w, out.pop, 0) ||
+      !c.integer(s, "agent", w, out.agent, 0, 100000))
+    return false;
+  if (s.contains("node")) {
+    const json& n = s["node"];
+    if (n.is_string() && n.get<std::string>() == "root") out.node = 0;
+    else if (n.is_string() && n.get<std::string>() == "solution") out.node = -1;
+    else if (!c.integer(s, "node", w, out.node, 0, 100000000)) return c.fail(w + ".node", "must be a CT node id, \"root\" or \"solution\"");
+  }
+  if (s.contains("time")) {
+    if (!s["time"].is_number() || s["time"].get<double>() < 0) return c.fail(w + ".time", "must be a number >= 0");
+    out.time = s["time"].get<double>();
+  }
+  std::optional<std::string> panel;
+  if (!c.opt_str(s, "panel", w, panel, {"inspector", "stats", "replay", "work", "sweep", "compare", "breakpoints"})) return false;
+  out.panel = panel.value_or("");
+  if (!c.str(s, "sweep_r", w, out.sweep_r, false) || !c.str(s, "sweep_wh", w, out.sweep_wh, false)) return false;
+  if (s.contains("split")) {
+    if (!s["split"].is_boolean()) return c.fail(w + ".split", "must be true or false");
+    out.split = s["split"].get<bool>();
+  }
+  if (s.contains("cells")) {
+    const json& a = s["cells"];
+    if (!a.is_array()) return c.fail(w + ".cells", "must be an array of [row, col]");
+    for (const json& x : a) {
+      if (!x.is_array() || x.size() != 2 || !x[0].is_number_integer() || !x[1].is_number_integer() || x[0].get<int>() < 0 || x[1].get<int>() < 0)
+        return c.fail(w + ".cells", "must be an array of [row, col]");
+      out.cells.emplace_back(x[0].get<int>(), x[1].get<int>());
+    }
+  }
+  if (out.search < 0 && s.contains("pop")) return c.fail(w + ".pop", "needs a search");
+  if (s.contains("question") && !parse_question(c, s["question"], w + ".question", out.question)) return false;
+  if (s.contains("expect") && !parse_expect(c, s["expect"], w + ".expect", out.expect)) return false;
+  return true;
+}
+
+bool valid_id(const std::string& id) {
+  if (id.empty() || id.size() > 40) return false;
+  for (char ch : id)
+    if (!((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '-')) return false;
+  return true;
+}
+
+}  // namespace
+
+bool LessonExpect::empty() const {
+  return !status && !cost && !lb && !nodes && !infeasible_nodes && !bypass_nodes && stats.empty() && !node_cost && !node_lb && !node_conflicts && !node_status &&
+         !split_type && !split_cardinality && !children_cost;
+}
+
+bool parse_lesson(const std::string& text, const std::string& name, Lesson& out, std::string& error) {
+  out = Lesson{};
+  out.file = name;
+  Checker c{name, {}};
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // nlohmann: "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
+    std::string m = e.what();
+    const size_t p = m.find("parse error");
+    error = name + ": " + (p == std::string::npos ? m : m.substr(p));
+    return false;
+  }
+  if (!c.keys(j, "lesson", {"id", "title", "summary", "steps"}) || !c.str(j, "id", "lesson", out.id, true) || !c.str(j, "title", "lesson", out.title, true) ||
+      !c.str(j, "summary", "lesson", out.summary, false)) {
+    error = c.error;
+    return false;
+  }
+  if (!valid_id(out.id)) return error = name + ": lesson.id: '" + out.id + "' must be 1-40 characters of a-z, 0-9 and '-'", false;
+  if (!j.contains("steps") || !j["steps"].is_array()) return error = name + ": lesson.steps: required, an array", false;
+  const size_t n = j["steps"].size();
+  if (n < 5 || n > 15) return error = name + ": lesson.steps: a lesson has 5 to 15 steps, this one " + std::to_string(n), false;
+  for (size_t i = 0; i < n; ++i) {
+    LessonStep s;
+    if (!parse_step(c, j["steps"][i], "steps[" + std::to_string(i) + "]", s)) {
+      error = c.error;
+      return false;
+    }
+    out.steps.push_back(std::move(s));
+  }
+  if (out.steps.front().instance.empty()) return error = name + ": steps[0].instance: the first step must name an instance", false;
+  // links inside this lesson must land on a step
+  for (size_t i = 0; i < out.steps.size(); ++i)
+    for (const MarkupToken& t : parse_markup(out.steps[i].text)) {
+      if (t.kind != MarkupToken::Link) continue;
+      std::string lesson;
+      int step = -1;
+      if (!parse_link_target(t.target, lesson, step))
+        return error = name + ": steps[" + std::to_string(i) + "].text: link target '" + t.target + "' is not step:N, lesson:ID or lesson:ID/N", false;
+      if (lesson.empty() && (step < 0 || step >= static_cast<int>(out.steps.size())))
+        return error = name + ": steps[" + std::to_string(i) + "].text: link '" + t.target + "': no such step", false;
+    }
+  return true;
+}
+
+bool load_lesson(const std::string& path, Lesson& out, std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return error = path + ": cannot read", false;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_lesson(ss.str(), path, out, error);
+}
+
+std::vector<Lesson> load_lessons(const std::string& dir, std::vector<std::string>* errors) {
+  std::vector<std::string> files;
+  if (DIR* d = opendir(dir.c_str())) {
+    while (dirent* e = readdir(d)) {
+      const std::string n = e->d_name;
+      if (n.size() > 5 && n.compare(n.size() - 5, 5, ".json") == 0) files.push_back(join_path(dir, n));
+    }
+    closedir(d);
+  } else if (errors) {
+    errors->push_back(dir + ": no lessons folder");
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<Lesson> out;
+  std::set<std::string> ids;
+  for (const std::string& f : files) {
+    Lesson l;
+    std::string err;
+    if (!load_lesson(f, l, err)) {
+      if (errors) errors->push_back(err);
+      continue;
+    }
+    if (!ids.insert(l.id).second) {
+      if (errors) errors->push_back(f + ": lesson.id: '" + l.id + "' is used by another lesson");
+      continue;
+    }
+    out.push_back(std::move(l));
+  }
+  // links to other lessons must name one
+  if (errors)
+    for (const Lesson& l : out)
+      for (size_t i = 0; i < l.steps.size(); ++i)
+        for (const MarkupToken& t : parse_markup(l.steps[i].text)) {
+          std::string lesson;
+          int step = -1;
+          if (t.kind != MarkupToken::Link || !parse_link_target(t.target, lesson, step) || lesson.empty()) continue;
+          const auto it = std::find_if(out.begin(), out.end(), [&](const Lesson& x) { return x.id == lesson; });
+          if (it == out.end()) errors->push_back(l.file + ": steps[" + std::to_string(i) + "].text: link to unknown lesson '" + lesson + "'");
+          else if (step >= static_cast<int>(it->steps.size())) errors->push_back(l.file + ": steps[" + std::to_string(i) + "].text: link '" + t.target + "': no such step");
+        }
+  return out;
+}
+
+std::string lessons_dir() {
+  const char* env = std::getenv("WEECBS_LESSONS_DIR");
+  return env && *env ? env : WEECBS_LESSONS_DIR;
+}
+
+std::string list_lessons_text(const std::vector<Lesson>& lessons) {
+  std::string s;
+  for (const Lesson& l : lessons) s += l.id + "\t" + l.title + "\t" + std::to_string(l.steps.size()) + "\n";
+  return s;
+}
+
+std::string check_expectations(const LessonStep& step, Run& run) {
+  const LessonExpect& e = step.expect;
+  std::string out;
+  auto bad = [&](const std::string& what, const std::string& want, const std::string& got) { out += what + ": expected " + want + ", got " + got + "\n"; };
+  auto num = [&](const char* what, const std::optional<long long>& want, long long got) {
+    if (want && *want != got) bad(what, std::to_string(*want), std::to_string(got));
+  };
+  if (!run.data) return "no run";
+  const TraceData& d = *run.data;
+  if (e.status && *e.status != (d.finished ? to_string(d.result.status) : "unfinished")) bad("status", *e.status, d.finished ? to_string(d.result.status) : "unfinished");
+  num("cost", e.cost, d.result.stats.cost);
+  num("lb", e.lb, d.result.stats.lb);
+  num("nodes", e.nodes, run.nodes());
+  num("infeasible_nodes", e.infeasible_nodes, std::count_if(d.nodes.begin(), d.nodes.end(), [](const TraceNode& n) { return n.status == NodeStatus::Infeasible; }));
+  num("bypass_nodes", e.bypass_nodes, std::count_if(d.nodes.begin(), d.nodes.end(), [](const TraceNode& n) { return n.is_bypass; }));
+  for (const auto& [f, v] : e.stats) num(("stats." + f).c_str(), v, stats_field(d.result.stats, f));
+  const int id = run.cursor.node;
+  if (!run.valid_node(id)) {
+    if (e.node_cost || e.node_lb || e.node_conflicts || e.node_status || e.split_type || e.split_cardinality || e.children_cost) out += "no node selected\n";
+    return out;
+  }
+  const TraceNode& n = d.nodes[id];
+  num("node_cost", e.node_cost, n.cost);
+  num("node_lb", e.node_lb, n.lb);
+  num("node_conflicts", e.node_conflicts, static_cast<long long>(run.node_detail().conflicts.size()));
+  if (e.node_status && *e.node_status != node_status_name(n.status)) bad("node_status", *e.node_status, node_status_name(n.status));
+  const std::string type = n.has_split ? to_string(n.split.type) : "none";
+  if (e.split_type && *e.split_type != type) bad("split_type", *e.split_type, type);
+  if (e.split_cardinality) {
+    const std::string card = n.has_split ? to_string(n.split.card) : "none";
+    if (*e.split_cardinality != card) bad("split_cardinality", *e.split_cardinality, card);
+  }
+  if (e.children_cost) {
+    std::vector<long long> got;
+    for (int c : n.children)
+      if (run.valid_node(c)) got.push_back(d.nodes[c].cost);
+    auto text = [](const std::vector<long long>& v) {
+      std::string s = "[";
+      for (size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + std::to_string(v[i]);
+      return s + "]";
+    };
+    if (got != *e.children_cost) bad("children_cost", text(*e.children_cost), text(got));
+  }
+  return out;
+}
+
+// --- progress ---
+
+namespace {
+std::string& marks_of(std::map<std::string, std::string>& m, const Lesson& l) {
+  std::string& s = m[l.id];
+  if (s.size() < l.steps.size()) s.resize(l.steps.size(), '.');
+  return s;
+}
+}  // namespace
+
+void LessonProgress::seen(const Lesson& l, int step) {
+  if (step < 0 || step >= static_cast<int>(l.steps.size())) return;
+  std::string& s = marks_of(steps, l);
+  if (s[step] == '.') s[step] = 'v';
+}
+
+void LessonProgress::answered(const Lesson& l, int step) {
+  if (step < 0 || step >= static_cast<int>(l.steps.size())) return;
+  marks_of(steps, l)[step] = 'q';
+}
+
+bool LessonProgress::is_seen(const Lesson& l, int step) const {
+  const auto it = steps.find(l.id);
+  return it != steps.end() && step >= 0 && step < static_cast<int>(it->second.size()) && it->second[step] != '.';
+}
+
+bool LessonProgress::is_answered(const Lesson& l, int step) const {
+  const auto it = steps.find(l.id);
+  return it != steps.end() && step >= 0 && step < static_cast<int>(it->second.size()) && it->second[step] == 'q';
+}
+
+int LessonProgress::seen_count(const Lesson& l) const {
+  int n = 0;
+  for (int i = 0; i < static_cast<int>(l.steps.size()); ++i) n += is_seen(l, i);
+  return n;
+}
+
+std::string LessonProgress::text() const {
+  std::string s;
+  for (const auto& [id, marks] : steps) s += id + "\t" + marks + "\n";
+  return s;
+}
+
+void LessonProgress::parse(const std::string& text) {
+  steps.clear();
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const size_t tab = line.find('\t');
+    if (tab == std::string::npos || tab == 0) continue;  // not ours: ignored
+    std::string marks = line.substr(tab + 1);
+    bool ok = marks.size() <= 64;
+    for (char ch : marks) ok = ok && (ch == '.' || ch == 'v' || ch == 'q');
+    if (ok) steps[line.substr(0, tab)] = marks;
+  }
+}
+
+// --- markup ---
+
+std::vector<MarkupToken> parse_markup(const std::string& text) {
+  std::vector<MarkupToken> out;
+  bool space = false;
+  auto word = [&](MarkupToken::Kind k, const std::string& w, const std::string& target = {}) {
+    MarkupToken t;
+    t.kind = k;
+    t.text = w;
+    t.target = target;
+    t.space_before = space && !out.empty() && out.back().kind != MarkupToken::Break;
+    out.push_back(std::move(t));
+    space = false;
+  };
+  // split a styled run into words, so it wraps like the rest
+  auto words = [&](MarkupToken::Kind k, const std::string& s, const std::string& target = {}) {
+    size_t i = 0;
+    while (i < s.size()) {
+      if (s[i] == ' ') {
+        space = true;
+        ++i;
+        continue;
+      }
+      size_t j = s.find(' ', i);
+      if (j == std::string::npos) j = s.size();
+      word(k, s.substr(i, j - i), target);
+      i = j;
+    }
+  };
+  size_t i = 0;
+  std::string plain;
+  auto flush = [&] {
+    words(MarkupToken::Word, plain);
+    plain.clear();
+  };
+  while (i < text.size()) {
+    const char ch = text[i];
+    if (ch == '\n') {
+      flush();
+      MarkupToken t;
+      t.kind = MarkupToken::Break;
+      out.push_back(t);
+      space = false;
+      ++i;
+    } else if (text.compare(i, 2, "**") == 0 && text.find("**", i + 2) != std::string::npos) {
+      flush();
+      const size_t e = text.find("**", i + 2);
+      words(MarkupToken::Bold, text.substr(i + 2, e - i - 2));
+      i = e + 2;
+    } else if (ch == '`' && text.find('`', i + 1) != std::string::npos) {
+      flush();
+      const size_t e = text.find('`', i + 1);
+      words(MarkupToken::Code, text.substr(i + 1, e - i - 1));
+      i = e + 1;
+    } else if (ch == '[' && text.find("](", i) != std::string::npos && text.find(')', text.find("](", i)) != std::string::npos &&
+               text.find("](", i) < text.find('\n', i)) {
+      flush();
+      const size_t m = text.find("](", i), e = text.find(')', m);
+      words(MarkupToken::Link, text.substr(i + 1, m - i - 1), text.substr(m + 2, e - m - 2));
+      i = e + 1;
+    } else if (ch == ' ') {
+      plain += ch;
+      ++i;
+    } else {
+      plain += ch;
+      ++i;
+    }
+  }
+  flush();
+  return out;
+}
+
+bool parse_link_target(const std::string& target, std::string& lesson, int& step) {
+  lesson.clear();
+  step = -1;
+  auto to_step = [&](const std::string& s) {
+    if (s.empty() || s.size() > 3 || s.find_first_not_of("0123456789") != std::string::npos) return false;
+    step = std::atoi(s.c_str()) - 1;  // 1-based in the text
+    return step >= 0;
+  };
+  if (target.rfind("step:", 0) == 0) return to_step(target.substr(5));
+  if (target.rfind("lesson:", 0) == 0) {
+    const std::string rest = target.substr(7);
+    const size_t slash = rest.find('/');
+    lesson = rest.substr(0, slash);
+    if (!valid_id(lesson)) return false;
+    return slash == std::string::npos ? (step = 0, true) : to_step(rest.substr(slash + 1));
+  }
+  return false;
+}
+
+}  // namespace weecbs::viewer

@@ -1,0 +1,112 @@
+// Lessons: a guided course through CBS and focal search (docs/lessons.md). A lesson is data,
+// one JSON file under assets/lessons/: a sequence of steps, each putting the viewer into a
+// state (bundled instance, k, solver flags, CT node, low-level search and pop, time, panel,
+// highlighted agent / cells / split conflict), showing a short text, maybe asking a question,
+// and maybe stating what the solver's result must be (checked by the tests, so a lesson
+// cannot silently go wrong when the solver changes).
+//
+// This file: the data model, loading with the schema check (every error names the file and
+// the field), the expectations check against a Run, progress as settings text, and the
+// text markup's tokens. Applying a step to the app is app_lessons.cpp; the panel is
+// views/lessons_view.cpp.
+#pragma once
+
+#include "model/run.hpp"
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace weecbs::viewer {
+
+enum class QuestionKind : uint8_t { None, Choice, Agent, Cell, Node };
+
+struct LessonQuestion {
+  QuestionKind kind = QuestionKind::None;
+  std::string prompt;
+  std::vector<std::string> choices;  // Choice only
+  int answer = -1;                   // choice index, agent id or CT node id
+  int answer_row = -1, answer_col = -1;  // Cell
+  std::string explain;               // one line, shown after an attempt
+};
+
+// What the solver's result must be; every field optional.
+struct LessonExpect {
+  std::optional<std::string> status;  // "solved", "timeout", ...
+  std::optional<long long> cost, lb, nodes, infeasible_nodes, bypass_nodes;
+  std::map<std::string, long long> stats;  // Stats fields by their --stats CSV name (hl_expanded, from_focal, ...)
+  // of the step's selected node
+  std::optional<long long> node_cost, node_lb, node_conflicts;
+  std::optional<std::string> node_status;        // open, expanded, infeasible, ...
+  std::optional<std::string> split_type;         // vertex, edge, target, corridor, rectangle
+  std::optional<std::string> split_cardinality;  // cardinal, semi, non
+  std::optional<std::vector<long long>> children_cost;
+  bool empty() const;
+};
+
+struct LessonStep {
+  std::string title;
+  std::string text;  // markup: **bold**, `code`, [label](step:N) or [label](lesson:ID) or [label](lesson:ID/N)
+  // the state; an empty instance keeps the run the previous step showed
+  std::string instance;  // a bundled instance's name (maps/<name>.scen)
+  int k = -1;            // agents (-1: the instance's first suggested run's, else all)
+  std::string flags;     // solver flags as weecbs spells them ("" : the first suggested run's)
+  int node = -1;         // CT node (-1: the solution, else the root); "root" = 0, "solution" = -1
+  double time = -1;      // timestep (-1: 0)
+  int search = -1;       // a low-level search of the node (index into the node's searches), -1: none
+  long long pop = -1;    // its pop (-1: the last)
+  std::string panel;     // inspector (default), stats, replay, work, sweep, compare, breakpoints
+  std::string sweep_r, sweep_wh;  // the r sweep panel's lists (panel sweep)
+  int agent = -1;        // highlighted agent
+  std::vector<std::pair<int, int>> cells;  // highlighted cells (row, col)
+  bool split = false;    // highlight the node's split conflict: its time, its first agent, its cells
+  LessonQuestion question;
+  LessonExpect expect;
+};
+
+struct Lesson {
+  std::string id, title, summary, file;
+  std::vector<LessonStep> steps;
+};
+
+// Loads and checks one lesson file. false with `error` = "FILE: field: what is wrong".
+bool load_lesson(const std::string& path, Lesson& out, std::string& error);
+bool parse_lesson(const std::string& text, const std::string& name, Lesson& out, std::string& error);
+// Every *.json in `dir`, sorted by file name; files that fail are skipped with their error in `errors`.
+std::vector<Lesson> load_lessons(const std::string& dir, std::vector<std::string>* errors = nullptr);
+// The lessons folder: $WEECBS_LESSONS_DIR, else the build's (the repository's assets/lessons, /assets/lessons on the web).
+std::string lessons_dir();
+// One line per lesson: id<TAB>title<TAB>steps.
+std::string list_lessons_text(const std::vector<Lesson>& lessons);
+
+// The expectations of a step against the run it shows (its selected node): "" when all
+// hold, else one message per failure, newline-separated.
+std::string check_expectations(const LessonStep& step, Run& run);
+
+// Progress: per lesson, a char per step: '.' not seen, 'v' seen, 'q' its question answered right.
+struct LessonProgress {
+  std::map<std::string, std::string> steps;
+  void seen(const Lesson& l, int step);
+  void answered(const Lesson& l, int step);
+  int seen_count(const Lesson& l) const;
+  bool is_seen(const Lesson& l, int step) const;
+  bool is_answered(const Lesson& l, int step) const;
+  std::string text() const;  // "id<TAB>marks" lines (the settings store's "lessons" key)
+  void parse(const std::string& text);
+};
+
+// The markup's tokens, for the panel's wrapped text.
+struct MarkupToken {
+  enum Kind : uint8_t { Word, Bold, Code, Link, Break } kind = Word;
+  std::string text;
+  std::string target;  // Link: "step:N", "lesson:ID", "lesson:ID/N" (N 1-based)
+  bool space_before = false;
+};
+std::vector<MarkupToken> parse_markup(const std::string& text);
+
+// A link target: lesson id ("" = this lesson) and 0-based step (-1: the first).
+bool parse_link_target(const std::string& target, std::string& lesson, int& step);
+
+}  // namespace weecbs::viewer

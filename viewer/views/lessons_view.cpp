@@ -1,0 +1,209 @@
+#include "views/lessons_view.hpp"
+
+#include "views/probe.hpp"
+#include "views/widgets.hpp"
+
+#include <imgui.h>
+#include <algorithm>
+
+#include <cstdio>
+#include <string>
+
+namespace weecbs::viewer {
+namespace {
+
+const ImVec4 kBold(1.0f, 0.93f, 0.70f, 1.0f);
+const ImVec4 kCode(0.62f, 0.92f, 0.70f, 1.0f);
+const ImVec4 kLink(0.45f, 0.70f, 1.0f, 1.0f);
+const ImVec4 kRight(0.45f, 0.90f, 0.45f, 1.0f);
+const ImVec4 kWrong(1.0f, 0.50f, 0.45f, 1.0f);
+
+const char* kind_hint(QuestionKind k) {
+  switch (k) {
+    case QuestionKind::Agent: return "Click the agent on the map.";
+    case QuestionKind::Cell: return "Click the cell on the map.";
+    case QuestionKind::Node: return "Click the node in the constraint tree.";
+    default: return "";
+  }
+}
+
+std::string answer_text(const LessonQuestion& q) {
+  char buf[64];
+  switch (q.kind) {
+    case QuestionKind::Choice: return q.choices[q.answer];
+    case QuestionKind::Agent: std::snprintf(buf, sizeof buf, "agent %d", q.answer); return buf;
+    case QuestionKind::Node: std::snprintf(buf, sizeof buf, "node %d", q.answer); return buf;
+    case QuestionKind::Cell: std::snprintf(buf, sizeof buf, "cell (%d,%d)", q.answer_row, q.answer_col); return buf;
+    default: return "";
+  }
+}
+
+void draw_course(const LessonUi& ui, LessonActions& a) {
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextUnformatted("A guided course through CBS and focal search. Each lesson puts the viewer into a state and explains it; some steps ask a question.");
+  ImGui::PopTextWrapPos();
+  ImGui::Spacing();
+  if (ImGui::Button(ui.progress.steps.empty() ? "Start the course" : "Continue the course")) a.start_course = true;
+  probe("lesson_start");
+  section("Lessons");
+  for (size_t i = 0; i < ui.lessons.size(); ++i) {
+    const Lesson& l = ui.lessons[i];
+    const int seen = ui.progress.seen_count(l), n = static_cast<int>(l.steps.size());
+    char label[200];
+    std::snprintf(label, sizeof label, "%zu. %s##lesson%zu", i + 1, l.title.c_str(), i);
+    if (ImGui::Selectable(label, static_cast<int>(i) == ui.lesson)) a.open_lesson = static_cast<int>(i);
+    const std::string name = "lesson_item_" + std::to_string(i);
+    probe(name.c_str());
+    if (ImGui::IsItemHovered() && !l.summary.empty()) ImGui::SetTooltip("%s", l.summary.c_str());
+    ImGui::SameLine();
+    ImGui::TextDisabled("%d/%d%s", seen, n, seen == n ? " done" : "");
+  }
+  for (const std::string& e : ui.errors) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kWrong);
+    ImGui::TextWrapped("%s", e.c_str());
+    ImGui::PopStyleColor();
+  }
+}
+
+void draw_question(const LessonUi& ui, const LessonQuestion& q, LessonActions& a) {
+  section("Question");
+  ImGui::PushTextWrapPos(0);
+  ImGui::TextUnformatted(q.prompt.c_str());
+  ImGui::PopTextWrapPos();
+  if (q.kind == QuestionKind::Choice) {
+    for (size_t i = 0; i < q.choices.size(); ++i) {
+      char label[300];
+      std::snprintf(label, sizeof label, "%c. %s##choice%zu", static_cast<char>('A' + i), q.choices[i].c_str(), i);
+      if (ImGui::Button(label)) a.choice = static_cast<int>(i);
+      const std::string name = "lesson_choice_" + std::to_string(i);
+      probe(name.c_str());
+    }
+  } else {
+    ImGui::TextDisabled("%s", kind_hint(q.kind));
+  }
+  if (ui.attempts > 0) {
+    ImGui::Spacing();
+    ImGui::TextColored(ui.correct ? kRight : kWrong, "%s (%s)", ui.correct ? "Right." : "Not quite.", ui.attempt_text.c_str());
+    ImGui::PushTextWrapPos(0);
+    ImGui::Text("Answer: %s. %s", answer_text(q).c_str(), q.explain.c_str());
+    ImGui::PopTextWrapPos();
+    if (!ui.correct) ImGui::TextDisabled("Try again, or go on with Next.");
+  }
+}
+
+}  // namespace
+
+std::string draw_markup(const std::vector<MarkupToken>& tokens) {
+  std::string clicked;
+  const float wrap = ImGui::GetContentRegionAvail().x;
+  const float space = ImGui::CalcTextSize(" ").x;
+  float x = 0;
+  bool first = true;
+  for (const MarkupToken& t : tokens) {
+    if (t.kind == MarkupToken::Break) {
+      if (first) ImGui::NewLine();  // an empty line: a paragraph break
+      first = true;
+      x = 0;
+      continue;
+    }
+    const float w = ImGui::CalcTextSize(t.text.c_str()).x + (t.kind == MarkupToken::Bold ? 1 : 0);
+    if (!first) {
+      const float gap = t.space_before ? space : 0;
+      if (x + gap + w > wrap && x > 0) {
+        x = 0;  // wrap: the next item starts a line
+      } else {
+        ImGui::SameLine(0, gap);
+        x += gap;
+      }
+    }
+    switch (t.kind) {
+      case MarkupToken::Bold: {
+        ImGui::TextColored(kBold, "%s", t.text.c_str());
+        const ImVec2 p = ImGui::GetItemRectMin();
+        ImGui::GetWindowDrawList()->AddText(ImVec2(p.x + 1, p.y), ImGui::GetColorU32(kBold), t.text.c_str());  // faux bold
+        break;
+      }
+      case MarkupToken::Code: {
+        const ImVec2 p = ImGui::GetCursorScreenPos();
+        const ImVec2 s = ImGui::CalcTextSize(t.text.c_str());
+        ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x - 1, p.y), ImVec2(p.x + s.x + 1, p.y + s.y), IM_COL32(255, 255, 255, 22), 2);
+        ImGui::TextColored(kCode, "%s", t.text.c_str());
+        break;
+      }
+      case MarkupToken::Link: {
+        ImGui::TextColored(kLink, "%s", t.text.c_str());
+        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        ImGui::GetWindowDrawList()->AddLine(ImVec2(a.x, b.y), b, ImGui::GetColorU32(kLink));
+        if (ImGui::IsItemHovered()) {
+          ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+          ImGui::SetTooltip("%s", t.target.c_str());
+        }
+        if (ImGui::IsItemClicked()) clicked = t.target;
+        break;
+      }
+      default: ImGui::TextUnformatted(t.text.c_str()); break;
+    }
+    x += w;
+    first = false;
+  }
+  return clicked;
+}
+
+LessonActions draw_lessons_view(const LessonUi& ui, bool busy) {
+  LessonActions a;
+  const Lesson* l = ui.current();
+  const LessonStep* s = ui.current_step();
+  if (!l || !s) {
+    draw_course(ui, a);
+    return a;
+  }
+  const int n = static_cast<int>(l->steps.size());
+  if (ImGui::SmallButton("< Course")) a.course = true;
+  probe("lesson_course");
+  ImGui::SameLine();
+  ImGui::TextDisabled("%s", l->title.c_str());
+  // progress: a box per step, filled when seen, green when its question was answered right
+  {
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const ImVec2 p = ImGui::GetCursorScreenPos();
+    const float h = ImGui::GetFontSize() * 0.5f, nf = static_cast<float>(n), w = std::min(22.0f, (ImGui::GetContentRegionAvail().x - 2 * nf) / nf);
+    for (int i = 0; i < n; ++i) {
+      const ImVec2 a0(p.x + static_cast<float>(i) * (w + 2), p.y), a1(a0.x + w, a0.y + h);
+      const ImU32 col = ui.progress.is_answered(*l, i) ? IM_COL32(90, 200, 100, 255) : ui.progress.is_seen(*l, i) ? IM_COL32(110, 140, 200, 255) : IM_COL32(70, 70, 80, 255);
+      dl->AddRectFilled(a0, a1, col, 1);
+      if (i == ui.step) dl->AddRect(ImVec2(a0.x - 1, a0.y - 1), ImVec2(a1.x + 1, a1.y + 1), IM_COL32(255, 255, 255, 255), 1, 0, 1.5f);
+    }
+    ImGui::Dummy(ImVec2(nf * (w + 2), h + 2));
+  }
+  ImGui::Text("Step %d of %d: %s", ui.step + 1, n, s->title.c_str());
+  probe("lesson_step");
+  ImGui::Separator();
+  const std::string link = draw_markup(parse_markup(s->text));
+  if (!link.empty()) a.link = link;
+  if (s->question.kind != QuestionKind::None) draw_question(ui, s->question, a);
+  if (busy) ImGui::TextDisabled("solving this step's run...");
+  if (!ui.step_error.empty()) {
+    ImGui::Spacing();
+    ImGui::PushStyleColor(ImGuiCol_Text, kWrong);
+    ImGui::TextWrapped("This step does not show what it says (tell the lesson's author): %s", ui.step_error.c_str());
+    ImGui::PopStyleColor();
+  }
+  ImGui::Spacing();
+  ImGui::Separator();
+  ImGui::BeginDisabled(ui.step == 0);
+  if (ImGui::Button("< Back")) a.back = true;
+  ImGui::EndDisabled();
+  probe("lesson_back");
+  ImGui::SameLine();
+  const bool last = ui.step + 1 >= n;
+  const bool more = ui.lesson + 1 < static_cast<int>(ui.lessons.size());
+  ImGui::BeginDisabled(last && !more);
+  if (ImGui::Button(last ? "Next lesson >" : "Next >")) a.next = true;
+  ImGui::EndDisabled();
+  probe("lesson_next");
+  ImGui::SameLine();
+  ImGui::TextDisabled("PgUp / PgDn");
+  return a;
+}
+
+}  // namespace weecbs::viewer
