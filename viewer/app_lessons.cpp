@@ -16,6 +16,8 @@
 namespace weecbs::viewer {
 namespace {
 
+constexpr float kLessonsShare = 0.68f;  // of the left column's height, docked; the Inspector or Stats below
+
 void save_progress(LessonUi& L) {
   if (L.store) L.store("lessons", L.progress.text());
 }
@@ -189,7 +191,10 @@ bool open_lesson_step(App& app, const std::string& id, int step) {
   const int i = lesson_index(S.lessons, id);
   if (i < 0) {
     std::string known;
-    for (const Lesson& l : S.lessons.lessons) known += (known.empty() ? "" : ", ") + l.id;
+    for (const Lesson& l : S.lessons.lessons) {
+      if (!known.empty()) known += ", ";
+      known += l.id;
+    }
     S.error = "lesson '" + id + "': no such lesson (" + (known.empty() ? std::string("none loaded from ") + lessons_dir() : known) + ")";
     std::fprintf(stderr, "weecbs-viewer: %s\n", S.error.c_str());
     return false;
@@ -237,6 +242,8 @@ bool open_lesson_step(App& app, int lesson, int step) {
   return true;
 }
 
+float lessons_share() { return kLessonsShare; }
+
 bool lessons_docked(const App& app) {
   const AppState& S = app.state();
   return S.lessons.show && !S.runs.empty();
@@ -260,10 +267,11 @@ void lessons_frame(App& app) {
   const ImVec2 ds = io.DisplaySize;
   const float top = ImGui::GetFrameHeight(), h = ds.y - top;
   const float left = std::clamp(ds.x * 0.27f, 260.0f, 430.0f);
-  const ImGuiCond cond = S.relayout ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  const ImGuiCond cond = S.relayout || L.replace ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  L.replace = false;
   if (lessons_docked(app)) {
     ImGui::SetNextWindowPos(ImVec2(0, top), cond);
-    ImGui::SetNextWindowSize(ImVec2(left, h * 0.58f), cond);
+    ImGui::SetNextWindowSize(ImVec2(left, h * kLessonsShare), cond);
   } else {
     // the start screen: beside the Open panel, below where an error shows
     ImGui::SetNextWindowPos(ImVec2(left + 20, top + h * 0.3f), cond);
@@ -288,6 +296,7 @@ void lessons_frame(App& app) {
     ImGui::End();
   }
   if (!open) L.show = false, S.relayout = true;
+  if (S.relayout) L.replace = true;  // an action here re-tiled after this window was placed: place it next frame
 }
 
 bool is_lesson_link(const std::string& text) {
@@ -365,7 +374,7 @@ std::string lessons_state_json(const App& app) {
     if (s->question.kind != QuestionKind::None) {
       static const char* const kinds[] = {"none", "choice", "agent", "cell", "node"};
       JsonObject q;
-      q.str("kind", kinds[static_cast<int>(s->question.kind)]);
+      q.str("kind", kinds[static_cast<int>(s->question.kind)]);  // NOLINT
       q.num("attempts", L.attempts);
       q.raw("correct", L.attempts > 0 && L.correct ? "true" : "false");
       q.raw("answered", L.progress.is_answered(*l, L.step) ? "true" : "false");
@@ -381,8 +390,12 @@ std::string lessons_state_json(const App& app) {
   for (const auto& [id, marks] : L.progress.steps) p.str(id, marks);
   o.raw("progress", p.text());
   std::string errors = "[";
-  for (size_t i = 0; i < L.errors.size(); ++i) errors += (i ? "," : "") + json_quote(L.errors[i]);
-  o.raw("load_errors", errors + "]");
+  for (size_t i = 0; i < L.errors.size(); ++i) {
+    if (i) errors += ',';
+    errors += json_quote(L.errors[i]);
+  }
+  errors += ']';
+  o.raw("load_errors", errors);
   return o.text();
 }
 

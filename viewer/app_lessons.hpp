@@ -20,12 +20,13 @@ bool lessons_init(App& app, const Options& options, const platform::Host& host);
 // Opens step `step` (0-based) of lesson `lesson` (an index into the course).
 bool open_lesson_step(App& app, int lesson, int step);
 bool open_lesson_step(App& app, const std::string& id, int step);
-// Each frame, after the other panels: finishes a step whose run arrived, tells clicks that
+// Each frame, before the other panels: finishes a step whose run arrived, tells clicks that
 // answer a question, Page Up / Page Down, and draws the panel when it is shown (docked top
 // left over the Inspector's place while a step is open, beside the Open panel at the start).
 void lessons_frame(App& app);
 // The Inspector and Stats make room under the docked panel.
 bool lessons_docked(const App& app);
+float lessons_share();  // the docked panel's share of the left column's height
 // "#lesson=ID&step=N" (N 1-based): is `text` a lesson link, and open it.
 bool is_lesson_link(const std::string& text);
 bool open_lesson_link(App& app, const std::string& text);

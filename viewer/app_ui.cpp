@@ -47,7 +47,7 @@ void App::place(int pane, ImVec2 ds) {
   ImVec2 pos, size;
   if ((pane == kInspector || pane == kStats) && lessons_docked(*this)) pane = kUnderLessons;  // the Lessons panel is on top
   switch (pane) {
-    case kUnderLessons: pos = ImVec2(0, top + h * 0.58f), size = ImVec2(left, h * 0.42f); break;
+    case kUnderLessons: pos = ImVec2(0, top + h * lessons_share()), size = ImVec2(left, h * (1 - lessons_share())); break;
     case kInspector: pos = ImVec2(0, top), size = ImVec2(left, h * 0.6f); break;
     case kStats: pos = ImVec2(0, top + h * 0.6f), size = ImVec2(left, h * 0.4f); break;
     case kMap: pos = ImVec2(left, top), size = ImVec2(mid, hm); break;
@@ -81,8 +81,8 @@ void App::frame() {
   if (state_.keep_layout) state_.relayout = false;  // a restored layout stays for the start and new runs
   if (Run* r = active_run()) advance_playback(*r, io.DeltaTime);
   draw_menu();
+  lessons_frame(*this);  // first: a step it opens is what the other panels show this frame
   draw_windows();
-  lessons_frame(*this);
   handle_keys();
   state_.relayout = false;
 }

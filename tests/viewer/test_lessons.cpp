@@ -288,12 +288,13 @@ TEST_CASE("lessons: the panel: Next, a choice, a cell and a node clicked, Page D
   Run* run = app.active_run();
   REQUIRE(run);
   const LoadedRun& lr = app.state().runs[app.state().active];
-  const auto& map = probes().at("map_canvas");
-  h.click(lr.map.pz.to_screen(map.min, 1.5f, 3.5f), draw);  // (3,1): wrong
+  h.click(lr.map.pz.to_screen(probes().at("map_canvas").min, 1.5f, 3.5f), draw);  // (3,1): wrong
+  h.frame(draw);  // the lesson reads the map's click at the start of the next frame
   CHECK(L.attempts == 1);
   CHECK_FALSE(L.correct);
   CHECK(L.attempt_text == "cell (3,1)");
-  h.click(lr.map.pz.to_screen(map.min, 3.5f, 3.3f), draw);  // the centre (3,3), off the agents' middle
+  h.click(lr.map.pz.to_screen(probes().at("map_canvas").min, 3.5f, 3.3f), draw);  // the centre (3,3), off the agents' middle
+  h.frame(draw);
   CHECK(L.attempts == 2);
   CHECK(L.correct);
   // Page Down twice: step 5, "click the root"
@@ -307,5 +308,6 @@ TEST_CASE("lessons: the panel: Next, a choice, a cell and a node clicked, Page D
   h.frame(draw);
   CHECK(L.correct);
   CHECK(L.attempt_text == "node 0");
-  CHECK(th.settings["lessons"] == "cbs-basics\tq.qvq....\n");
+  CHECK(th.settings["lessons"] == "cbs-basics\tqvqvq....\n");
 }
+

@@ -389,8 +389,12 @@ std::string check_expectations(const LessonStep& step, Run& run) {
       if (run.valid_node(c)) got.push_back(d.nodes[c].cost);
     auto text = [](const std::vector<long long>& v) {
       std::string s = "[";
-      for (size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + std::to_string(v[i]);
-      return s + "]";
+      for (size_t i = 0; i < v.size(); ++i) {
+        if (i) s += ',';
+        s += std::to_string(v[i]);
+      }
+      s += ']';
+      return s;
     };
     if (got != *e.children_cost) bad("children_cost", text(*e.children_cost), text(got));
   }

@@ -175,21 +175,7 @@ LessonActions draw_lessons_view(const LessonUi& ui, bool busy) {
     }
     ImGui::Dummy(ImVec2(nf * (w + 2), h + 2));
   }
-  ImGui::Text("Step %d of %d: %s", ui.step + 1, n, s->title.c_str());
-  probe("lesson_step");
-  ImGui::Separator();
-  const std::string link = draw_markup(parse_markup(s->text));
-  if (!link.empty()) a.link = link;
-  if (s->question.kind != QuestionKind::None) draw_question(ui, s->question, a);
-  if (busy) ImGui::TextDisabled("solving this step's run...");
-  if (!ui.step_error.empty()) {
-    ImGui::Spacing();
-    ImGui::PushStyleColor(ImGuiCol_Text, kWrong);
-    ImGui::TextWrapped("This step does not show what it says (tell the lesson's author): %s", ui.step_error.c_str());
-    ImGui::PopStyleColor();
-  }
-  ImGui::Spacing();
-  ImGui::Separator();
+  // Back / Next first: always in view, however long the text
   ImGui::BeginDisabled(ui.step == 0);
   if (ImGui::Button("< Back")) a.back = true;
   ImGui::EndDisabled();
@@ -203,6 +189,19 @@ LessonActions draw_lessons_view(const LessonUi& ui, bool busy) {
   probe("lesson_next");
   ImGui::SameLine();
   ImGui::TextDisabled("PgUp / PgDn");
+  ImGui::TextColored(ImVec4(0.65f, 0.75f, 0.95f, 1.0f), "Step %d of %d: %s", ui.step + 1, n, s->title.c_str());
+  probe("lesson_step");
+  ImGui::Separator();
+  const std::string link = draw_markup(parse_markup(s->text));
+  if (!link.empty()) a.link = link;
+  if (s->question.kind != QuestionKind::None) draw_question(ui, s->question, a);
+  if (busy) ImGui::TextDisabled("solving this step's run...");
+  if (!ui.step_error.empty()) {
+    ImGui::Spacing();
+    ImGui::PushStyleColor(ImGuiCol_Text, kWrong);
+    ImGui::TextWrapped("This step does not show what it says (tell the lesson's author): %s", ui.step_error.c_str());
+    ImGui::PopStyleColor();
+  }
   return a;
 }
 

@@ -19,6 +19,7 @@ struct LessonUi {
   std::function<void(const std::string& key, const std::string& value)> store;  // the settings store
   bool show = false;
   bool start_screen = false;   // shown by the start screen (it gives way when a run opens)
+  bool replace = false;        // place the window again next frame (re-tiled after it was drawn)
   int lesson = -1, step = -1;  // the open step (-1: the course list)
   bool pending = false;        // its run is being solved: finish the step when it arrives
   // the question of the open step
