@@ -17,7 +17,8 @@ lines=$(WEECBS_LESSONS_DIR="$dir" "$viewer" --list-lessons | wc -l)
 test "$lines" -eq "$n" || { echo "--list-lessons printed $lines lines for $n lessons"; exit 1; }
 # a broken lesson: exit 2, the file and the field named
 tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
-printf '{"id":"x","title":"X","steps":[{"title":"a","text":"b","instance":"r-loop","nodee":1}]}' > "$tmp/bad.json"
+s='{"title":"a","text":"b"}'
+printf '{"id":"x","title":"X","steps":[{"title":"a","text":"b","instance":"r-loop","nodee":1},%s,%s,%s,%s]}' "$s" "$s" "$s" "$s" > "$tmp/bad.json"
 set +e
 err=$(WEECBS_LESSONS_DIR="$tmp" "$viewer" --list-lessons 2>&1 >/dev/null); code=$?
 set -e
