@@ -273,9 +273,9 @@ void lessons_frame(App& app) {
     ImGui::SetNextWindowPos(ImVec2(0, top), cond);
     ImGui::SetNextWindowSize(ImVec2(left, h * kLessonsShare), cond);
   } else {
-    // the start screen: beside the Open panel, below where an error shows
-    ImGui::SetNextWindowPos(ImVec2(left + 20, top + h * 0.3f), cond);
-    ImGui::SetNextWindowSize(ImVec2(std::min(560.0f, ds.x - left - 40), h * 0.62f), cond);
+    // the start screen: beside the Open panel, under the hint in the middle and the error at the top
+    ImGui::SetNextWindowPos(ImVec2(left + 20, top + h * 0.55f), cond);
+    ImGui::SetNextWindowSize(ImVec2(std::min(560.0f, ds.x - left - 40), h * 0.43f), cond);
   }
   bool open = true;
   if (ImGui::Begin("Lessons###lessons", &open)) {
