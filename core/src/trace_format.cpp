@@ -66,15 +66,7 @@ json truncation_json(const TraceTruncation& t) {
               {"nodes_dropped", t.nodes_dropped}, {"events_dropped", t.events_dropped}};
 }
 
-const char* status_name(NodeStatus s) {
-  switch (s) {
-    case NodeStatus::Open: return "open";
-    case NodeStatus::Expanded: return "expanded";
-    case NodeStatus::Infeasible: return "infeasible";
-    case NodeStatus::Discarded: return "discarded";
-  }
-  return "?";
-}
+const char* status_name(NodeStatus s) { return node_status_name(s); }
 
 bool parse_node_status(const std::string& s, NodeStatus& out) {
   for (NodeStatus x : {NodeStatus::Open, NodeStatus::Expanded, NodeStatus::Infeasible, NodeStatus::Discarded})

@@ -3,7 +3,7 @@
 #include "model/file_names.hpp"
 
 #include "weecbs/conflict.hpp"
-#include "weecbs/ct_node.hpp"
+#include "weecbs/node_status.hpp"
 #include "weecbs/stats.hpp"
 
 #include <nlohmann/json.hpp>
@@ -103,16 +103,6 @@ long long stats_field(const Stats& s, const std::string& f) {
   if (f == "root_cost") return s.root_cost;
   if (f == "root_lb") return s.root_lb;
   return -1;
-}
-
-const char* node_status_name(NodeStatus s) {
-  switch (s) {
-    case NodeStatus::Open: return "open";
-    case NodeStatus::Expanded: return "expanded";
-    case NodeStatus::Infeasible: return "infeasible";
-    case NodeStatus::Discarded: return "discarded";
-  }
-  return "open";
 }
 
 bool parse_question(Checker& c, const json& q, const std::string& w, LessonQuestion& out) {

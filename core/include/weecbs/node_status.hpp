@@ -11,4 +11,15 @@ enum class NodeStatus : uint8_t {
   Discarded,   // a child generated while its parent adopted a bypass instead
 };
 
+// The name the trace writes ("open", "expanded", "infeasible", "discarded").
+inline const char* node_status_name(NodeStatus s) {
+  switch (s) {
+    case NodeStatus::Open: return "open";
+    case NodeStatus::Expanded: return "expanded";
+    case NodeStatus::Infeasible: return "infeasible";
+    case NodeStatus::Discarded: return "discarded";
+  }
+  return "?";
+}
+
 }  // namespace weecbs
