@@ -55,9 +55,11 @@ Split split_conflict(const Conflict& c) {
       s.branch[1] = {Constraint::edge(c.a2, c.cell2, c.cell1, c.t)};
       break;
     case ConflictType::Target:
-      // a1 finishes after t, or a1 finishes by t and nobody enters its goal from t on.
-      s.branch[0] = {Constraint::length_min(c.a1, c.cell1, c.t)};
-      s.branch[1] = {Constraint::length_max(c.a1, c.cell1, c.t)};
+      // a1 finishes by t and nobody enters its goal from t on, or a1 finishes after t. The
+      // length-max branch comes first: it keeps a1's path and replans the agents passing
+      // a1's goal, which is the child a bypass usually takes (docs/solver.md, "Bypassing").
+      s.branch[0] = {Constraint::length_max(c.a1, c.cell1, c.t)};
+      s.branch[1] = {Constraint::length_min(c.a1, c.cell1, c.t)};
       break;
     case ConflictType::Corridor:
     case ConflictType::Rectangle:

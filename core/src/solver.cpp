@@ -63,6 +63,7 @@ void Solver::begin() {
   queues_.reset(opt_.high_level, opt_.policy.w_so);
   nodes_.clear();
   solution_ = -1;
+  inplace_ = -1;
   next_progress_ = progress_interval_;
 }
 
@@ -386,17 +387,25 @@ void Solver::push(int id) { queues_.push(nodes_, id); }
 
 void Solver::step_search() {
   Queue q = Queue::None;
-  double lb = 0;
-  const int id = queues_.select(nodes_, q, lb);
-  if (id < 0) {
-    finish(Status::NoSolution);
-    return;
+  int id = inplace_;
+  inplace_ = -1;
+  if (id >= 0) {
+    // A node that just adopted a bypass is expanded again at once, as the reference does:
+    // no selection in between, so LB and the queues stay as they were.
+    q = inplace_queue_;
+  } else {
+    double lb = 0;
+    id = queues_.select(nodes_, q, lb);
+    if (id < 0) {
+      finish(Status::NoSolution);
+      return;
+    }
+    stats_.lb = std::max<int64_t>(stats_.lb, static_cast<int64_t>(std::ceil(lb - 1e-6)));
   }
-  stats_.lb = std::max<int64_t>(stats_.lb, static_cast<int64_t>(std::ceil(lb - 1e-6)));
   CTNode& n = nodes_[id];
   // h is computed lazily when a node is selected (EECBS: only from CLEANUP, else its
   // pathmax value stands); a node whose f rose goes back to the queues.
-  if (!n.h_computed && (opt_.high_level != HighLevel::EECBS || q == Queue::Cleanup)) {
+  if (!n.h_computed && !n.is_bypass && (opt_.high_level != HighLevel::EECBS || q == Queue::Cleanup)) {
     const int old_h = n.h;
     if (!compute_h(n)) {
       n.status = NodeStatus::Infeasible;
@@ -435,13 +444,15 @@ const std::vector<int32_t>* Solver::mdd_singletons(int agent, int node) {
 }
 
 void Solver::classify(CTNode& n) {
-  // Per agent: does branching on this conflict raise its cost? Only shortest paths
-  // (cost == LB) qualify; then the MDD says whether every cost-L path uses the cell.
+  // Per agent: does branching on this conflict raise its cost? An agent resting at the cell
+  // (a target conflict's a1, or parked there) must arrive after t, later than it does now,
+  // whatever its path. Otherwise only a shortest path (cost == LB) qualifies, and the MDD says
+  // whether every cost-L path uses the cell.
   auto raises = [&](const Conflict& c, int agent) -> bool {
     const PathRef p = cur_path_[agent];
-    if (p.cost() != cur_lb_[agent]) return false;
     if (c.type == ConflictType::Target && agent == c.a1) return true;
     if (c.type == ConflictType::Vertex && c.t > p.cost()) return true;  // parked there: must arrive later
+    if (p.cost() != cur_lb_[agent]) return false;
     const std::vector<int32_t>* s = mdd_singletons(agent, n.id);
     if (!s || c.t > p.cost()) return false;
     if (c.type == ConflictType::Edge) {
@@ -452,6 +463,9 @@ void Solver::classify(CTNode& n) {
   };
   for (Conflict& c : n.conflicts) {
     if (c.card != Cardinality::Unknown) continue;
+    // A conflict between two paths that both have slack (cost > LB) stays unknown, ranked
+    // below the non-cardinal ones: a split there rarely raises the LB (the reference's rule).
+    if (cur_path_[c.a1].cost() != cur_lb_[c.a1] && cur_path_[c.a2].cost() != cur_lb_[c.a2]) continue;
     const bool r1 = raises(c, c.a1), r2 = raises(c, c.a2);
     c.card = r1 && r2 ? Cardinality::Cardinal : (r1 || r2) ? Cardinality::Semi : Cardinality::Non;
     // A vertex conflict of two shortest paths that is also a rectangle conflict is split as
@@ -521,47 +535,35 @@ int Solver::generate_child(int parent, const std::vector<Constraint>& cons) {
   return c.id;
 }
 
-bool Solver::try_bypass(int id, const std::vector<int>& children, Queue) {
+// Bypassing (EECBS's "Bypass1"): the expanded node takes a child's paths when that child's
+// cost stays within w * LB, it has fewer conflicting pairs (d), and each new path costs at most
+// w times its agent's lower bound at the node. The bypass node keeps the node's constraints
+// (and so its g and h) and is expanded next in its place.
+int Solver::try_bypass(int id, int cid) {
   move_to(id);  // cur_lb_ = the agents' lower bounds at the expanded node
-  CTNode& n = nodes_[id];
+  const CTNode& n = nodes_[id];
+  const CTNode& c = nodes_[cid];
   const double w = opt_.policy.w_so;
   const double lb = static_cast<double>(stats_.lb);
-  for (int cid : children) {
-    const CTNode& c = nodes_[cid];
-    if (static_cast<double>(c.cost) > w * lb + kEps || c.num_conflicts >= n.num_conflicts) continue;
-    bool ok = true;
-    for (const PathDelta& d : c.deltas) ok = ok && d.path.cost() <= w * cur_lb_[d.agent] + kEps;
-    if (!ok) continue;
-    CTNode& b = new_node(id);  // n with the child's paths and n's own constraints
-    const CTNode& cc = nodes_[cid];
-    b.is_bypass = true;
-    b.deltas = cc.deltas;
-    for (PathDelta& d : b.deltas) d.lb = cur_lb_[d.agent];
-    b.conflicts = cc.conflicts;
-    b.num_conflicts = cc.num_conflicts;
-    b.d = cc.d;
-    b.cost = cc.cost;
-    b.g = n.g;
-    b.h = n.h;
-    b.h_computed = n.h_computed;
-    b.h_hat = n.h_hat;
-    account(b);
-    for (int x : children) {
-      nodes_[x].status = NodeStatus::Discarded;
-      release_conflicts(nodes_[x]);
-      --stats_.hl_generated;  // discarded children do not count as generated CT nodes
-      if (obs_) obs_->ct_generated(*this, nodes_[x]);
-    }
-    ++stats_.bypasses;
-    ++stats_.hl_generated;  // the bypass node enters the queues in place of the children
-    if (obs_) {
-      obs_->ct_generated(*this, b);
-      obs_->ct_bypass(*this, b);
-    }
-    push(b.id);
-    return true;
-  }
-  return false;
+  if (static_cast<double>(c.cost) > w * lb + kEps || c.d >= n.d) return -1;
+  for (const PathDelta& d : c.deltas)
+    if (d.path.cost() > w * cur_lb_[d.agent] + kEps) return -1;
+  CTNode& b = new_node(id);  // n with the child's paths and n's own constraints
+  b.is_bypass = true;
+  b.deltas = c.deltas;
+  for (PathDelta& d : b.deltas) d.lb = cur_lb_[d.agent];
+  b.conflicts = c.conflicts;
+  b.num_conflicts = c.num_conflicts;
+  b.d = c.d;
+  b.cost = c.cost;
+  b.g = n.g;
+  b.h = n.h;
+  b.h_computed = n.h_computed;
+  b.h_hat = n.h_hat;
+  account(b);
+  ++stats_.bypasses;
+  ++stats_.hl_generated;  // the bypass node stands in for the children
+  return b.id;
 }
 
 void Solver::learn(const CTNode& n, const std::vector<int>& children) {
@@ -612,14 +614,37 @@ void Solver::expand(int id, Queue q) {
   (q == Queue::Cleanup ? stats_.from_cleanup : q == Queue::Open ? stats_.from_open : stats_.from_focal)++;
   if (obs_) obs_->ct_expanded(*this, n, q, n.expansion, &n.split);
 
+  // Children in branch order; with bypassing, the first child that qualifies is adopted and
+  // the rest are not generated (as in the reference). A child whose sibling was infeasible is
+  // never adopted: its constraint is implied, so keeping it as the only child is stronger.
+  const bool may_bypass = opt_.bypass && opt_.high_level != HighLevel::CBS && q != Queue::Cleanup;
   std::vector<int> children;
+  int bypass = -1;
+  bool pruned = false;
   for (const auto& branch : split.branch) {
     const int cid = generate_child(id, branch);
     if (stats_.status != Status::Running) return;  // timeout / memory inside the low level
-    if (cid >= 0) children.push_back(cid);
+    if (cid < 0) {
+      pruned = true;
+      continue;
+    }
+    children.push_back(cid);
+    if (may_bypass && !pruned && (bypass = try_bypass(id, cid)) >= 0) break;
   }
-  const bool may_bypass = opt_.bypass && opt_.high_level != HighLevel::CBS && q != Queue::Cleanup;
-  if (!(may_bypass && try_bypass(id, children, q))) {
+  if (bypass >= 0) {
+    for (int x : children) {
+      nodes_[x].status = NodeStatus::Discarded;
+      release_conflicts(nodes_[x]);
+      --stats_.hl_generated;  // discarded children do not count as generated CT nodes
+      if (obs_) obs_->ct_generated(*this, nodes_[x]);
+    }
+    if (obs_) {
+      obs_->ct_generated(*this, nodes_[bypass]);
+      obs_->ct_bypass(*this, nodes_[bypass]);
+    }
+    inplace_ = bypass;
+    inplace_queue_ = q;
+  } else {
     if (opt_.high_level == HighLevel::EECBS) learn(n, children);
     const double avg_d = err_count_ ? err_dist_sum_ / static_cast<double>(err_count_) : 0;
     const double avg_c = err_count_ ? err_cost_sum_ / static_cast<double>(err_count_) : 0;

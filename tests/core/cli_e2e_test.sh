@@ -157,7 +157,8 @@ limit timeout "$weecbs" -m "$M" -a "$S" -k 300 -w 1.01 -t 0.5 --quiet
 if [ "$sanitized" != 1 ]; then
   # Under an address-space cap above the limit, the run still ends with status memory (a
   # solver that overran its limit would get bad_alloc: exit 1). Not under ASan (huge shadow).
-  limit memory prlimit --as=$((600 << 20)) -- "$weecbs" $D520 -t 60 --memory-limit 200 --quiet
+  # w_so = 1.01: at the default 1.2 this instance is solved within 200 MB.
+  limit memory prlimit --as=$((600 << 20)) -- "$weecbs" $D520 -w 1.01 -t 60 --memory-limit 200 --quiet
 fi
 
 echo "$n cases, $fails failed"

@@ -87,7 +87,8 @@ class Solver {
   void expand(int id, Queue q);
   void classify(CTNode& n);
   const std::vector<int32_t>* mdd_singletons(int agent, int node);
-  bool try_bypass(int id, const std::vector<int>& children, Queue q);
+  // The bypass node of `id` with child `child`'s paths if the child qualifies, else -1.
+  int try_bypass(int id, int child);
   void learn(const CTNode& n, const std::vector<int>& children);
   bool compute_h(CTNode& n);                  // false: the node has no solution
   int pair_lower_bound(int a, int b, int node);  // -1: the pair has no joint solution
@@ -170,6 +171,8 @@ class Solver {
   StartDistances start_dist_;  // earliest arrivals that prove a rectangle sound
   std::unique_ptr<GridBfs> bfs_, bfs2_;  // two for the threaded preprocessing
   int search_id_ = 0;
+  int inplace_ = -1;  // a bypass node to expand next, in place of its parent (no selection)
+  Queue inplace_queue_ = Queue::None;
 
   double err_cost_sum_ = 0, err_dist_sum_ = 0;  // EECBS online learning of h^
   int64_t err_count_ = 0;
