@@ -29,7 +29,7 @@ if(NOT EXISTS "${WEECBS_IMGUI_DIR}/imgui.cpp" AND EXISTS "${_imgui_default}/imgu
 endif()
 
 set(_imgui_sources
-  imgui.cpp imgui_draw.cpp imgui_tables.cpp imgui_widgets.cpp imgui_demo.cpp
+  imgui.cpp imgui_draw.cpp imgui_tables.cpp imgui_widgets.cpp
   backends/imgui_impl_sdl.cpp backends/imgui_impl_opengl3.cpp)
 foreach(_f IN LISTS _imgui_sources)
   if(NOT WEECBS_IMGUI_DIR OR NOT EXISTS "${WEECBS_IMGUI_DIR}/${_f}")

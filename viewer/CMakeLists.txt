@@ -56,7 +56,7 @@ add_library(weecbs_viewer_platform STATIC
   platform/window.cpp)
 target_link_libraries(weecbs_viewer_platform
   PUBLIC weecbs_imgui
-  PRIVATE weecbs_stb weecbs_viewer_worker weecbs_flags)
+  PRIVATE weecbs_core weecbs_stb weecbs_viewer_worker weecbs_flags)
 if(EMSCRIPTEN)
   target_compile_definitions(weecbs_viewer_platform PRIVATE WEECBS_FONT_PATH="/fonts/DejaVuSans.ttf")
 else()

@@ -11,8 +11,16 @@
 
 namespace weecbs {
 
+std::string atomic_temp_path(const std::string& path) { return path + ".tmp." + std::to_string(::getpid()); }
+
+bool commit_atomic(const std::string& tmp, const std::string& path) {
+  if (std::rename(tmp.c_str(), path.c_str()) == 0) return true;
+  std::remove(tmp.c_str());
+  return false;
+}
+
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& fill) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const std::string tmp = atomic_temp_path(path);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(path + ": cannot write (cannot create " + tmp + ")");
@@ -24,10 +32,7 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
       throw std::runtime_error(path + ": write failed (disk full?)");
     }
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot replace the file");
-  }
+  if (!commit_atomic(tmp, path)) throw std::runtime_error(path + ": cannot replace the file");
 }
 
 void append_csv_row(const std::string& path, const std::string& header, const std::string& row) {

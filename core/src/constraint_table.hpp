@@ -33,7 +33,6 @@ class ConstraintTable {
       if (entries_[e].to == to && entries_[e].t0 == t) return true;
     return false;
   }
-  bool cell_has_constraints(int cell) const { return head_[cell] >= 0; }
 
   // Earliest time from which the agent may stay at `goal` forever (kInfTime if never).
   int holding_time(int goal) const;

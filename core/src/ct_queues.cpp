@@ -4,7 +4,6 @@
 
 namespace weecbs {
 namespace {
-constexpr double kEps = 1e-9;
 struct After {
   bool operator()(const CTQueues::Entry& a, const CTQueues::Entry& b) const {
     if (a.k1 != b.k1) return a.k1 > b.k1;

@@ -67,6 +67,12 @@ std::vector<ScenRow> parse_scen(std::istream& in, const std::string& file, const
     std::string v = line;
     while (!v.empty() && (v.back() == ' ' || v.back() == '\t')) v.pop_back();
     if (v.rfind("version", 0) != 0) throw InputError(file, 1, 1, "scen file must start with 'version 1', got '" + TextLines::shorten(line) + "'");
+    size_t at = 7;  // after "version"
+    while (at < v.size() && (v[at] == ' ' || v[at] == '\t')) ++at;
+    const std::string number = v.substr(at);
+    if (at == 7 || (number != "1" && number != "1.0"))
+      throw InputError(file, 1, static_cast<int>(at) + 1,
+                       "unsupported scen version '" + TextLines::shorten(number) + "' (MovingAI scens are 'version 1' or 'version 1.0')");
   }
   std::vector<ScenRow> rows;
   std::vector<int> cols;

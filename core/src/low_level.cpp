@@ -9,8 +9,6 @@
 namespace weecbs {
 namespace {
 
-constexpr double kEps = 1e-9;
-
 uint32_t mix(uint64_t x) {  // splitmix64 finaliser: seeded, deterministic tie-breaking
   x += 0x9e3779b97f4a7c15ULL;
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;

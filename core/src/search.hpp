@@ -96,7 +96,7 @@ class Search {
   void expand(int id, Queue q);
   void classify(CTNode& n);
   const std::vector<int32_t>* mdd_singletons(int agent, int node);
-  bool try_bypass(int id, const std::vector<int>& children, Queue q);
+  bool try_bypass(int id, const std::vector<int>& children);
   void learn(const CTNode& n, const std::vector<int>& children);
   bool compute_h(CTNode& n);                  // false: the node has no solution
   int pair_lower_bound(int a, int b, int node);  // -1: the pair has no joint solution

@@ -9,9 +9,6 @@
 #include "conflict_detect.hpp"
 
 namespace weecbs {
-namespace {
-constexpr double kEps = 1e-9;
-}
 
 Search::Search(const Instance& inst, const SolverOptions& opt, Observer* obs) : inst_(inst), opt_(effective_options(opt)), obs_(obs) {
   deadline_.set_clock(opt_.clock);
@@ -147,10 +144,11 @@ void Search::step_preprocess() {
     auto run = [this](GridBfs* bfs, size_t from, size_t to) {
       for (size_t a = from; a < to; ++a) bfs->run(inst_.goals[a], dist_.data.data() + a * static_cast<size_t>(dist_.cells));
     };
-    const size_t mid = preprocess_next_ + batch / 2, end = preprocess_next_ + batch;
+    const size_t end = preprocess_next_ + batch;
 #ifdef __EMSCRIPTEN__
     run(bfs_.get(), preprocess_next_, end);
 #else
+    const size_t mid = preprocess_next_ + batch / 2;
     if (batch >= 4 && std::thread::hardware_concurrency() > 1) {
       std::thread helper(run, bfs2_.get(), mid, end);
       run(bfs_.get(), preprocess_next_, mid);
@@ -515,7 +513,7 @@ int Search::generate_child(int parent, const std::vector<Constraint>& cons) {
   return c.id;
 }
 
-bool Search::try_bypass(int id, const std::vector<int>& children, Queue) {
+bool Search::try_bypass(int id, const std::vector<int>& children) {
   move_to(id);  // cur_lb_ = the agents' lower bounds at the expanded node
   CTNode& n = nodes_[id];
   const double w = opt_.policy.w_so;
@@ -613,7 +611,7 @@ void Search::expand(int id, Queue q) {
     if (cid >= 0) children.push_back(cid);
   }
   const bool may_bypass = opt_.bypass && opt_.high_level != HighLevel::CBS && q != Queue::Cleanup;
-  if (!(may_bypass && try_bypass(id, children, q))) {
+  if (!(may_bypass && try_bypass(id, children))) {
     if (uses_eecbs(opt_.high_level)) learn(n, children);
     const double avg_d = err_count_ ? err_dist_sum_ / static_cast<double>(err_count_) : 0;
     const double avg_c = err_count_ ? err_cost_sum_ / static_cast<double>(err_count_) : 0;

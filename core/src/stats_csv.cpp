@@ -1,4 +1,5 @@
 #include "weecbs/stats_csv.hpp"
+#include "weecbs/numbers.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,12 +7,7 @@
 
 namespace weecbs {
 
-static std::string num(double v) {
-  if (std::isinf(v)) return "inf";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+static std::string num(double v) { return num_text(v); }  // %g (= %.6g), inf
 
 static std::string base_name(const std::string& p) {
   size_t s = p.find_last_of('/');

@@ -9,13 +9,14 @@
 #include "trace_format.hpp"
 #include "ct_node.hpp"
 #include "json_out.hpp"
+#include "weecbs/atomic_file.hpp"
 
 namespace weecbs {
 namespace {
 
 class ChromeSink : public TraceSink {
  public:
-  explicit ChromeSink(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp." + std::to_string(::getpid())) {
+  explicit ChromeSink(std::string path) : path_(std::move(path)), tmp_(atomic_temp_path(path_)) {
     buf_.resize(1 << 20);
     out_.rdbuf()->pubsetbuf(buf_.data(), static_cast<std::streamsize>(buf_.size()));
     out_.open(tmp_, std::ios::binary | std::ios::trunc);
@@ -69,7 +70,7 @@ class ChromeSink : public TraceSink {
     out_.flush();
     if (!out_) throw TraceError(path_ + ": writing the trace failed (disk full?)");
     out_.close();
-    if (std::rename(tmp_.c_str(), path_.c_str()) != 0) throw TraceError(path_ + ": cannot move the finished trace into place");
+    if (!commit_atomic(tmp_, path_)) throw TraceError(path_ + ": cannot move the finished trace into place");
     done_ = true;
   }
 

@@ -26,17 +26,7 @@ class DataSink : public TraceSink {
   }
   void node(const Solver&, const CTNode& n) override {
     TraceNode t;
-    t.id = n.id;
-    t.parent = n.parent;
-    t.depth = n.depth;
-    t.status = n.status;
-    t.is_bypass = n.is_bypass;
-    t.cost = n.cost;
-    t.lb = n.lb;
-    t.h = n.h;
-    t.h_hat = n.h_hat;
-    t.d = n.d;
-    t.num_conflicts = n.num_conflicts;
+    trace_format::copy_node_fields(n, t);
     deltas_.clear();
     for (const PathDelta& x : n.deltas) deltas_.push_back(TraceDelta{x.agent, x.lb, d_.add_path(x.path.span())});
     d_.set_node(t, n.constraints, deltas_);

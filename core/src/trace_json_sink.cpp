@@ -16,7 +16,7 @@ namespace {
 
 class JsonSink : public TraceSink {
  public:
-  explicit JsonSink(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp." + std::to_string(::getpid())) {
+  explicit JsonSink(std::string path) : path_(std::move(path)), tmp_(atomic_temp_path(path_)) {
     buf_.resize(1 << 20);
     out_.rdbuf()->pubsetbuf(buf_.data(), static_cast<std::streamsize>(buf_.size()));
     out_.open(tmp_, std::ios::binary | std::ios::trunc);
@@ -35,7 +35,9 @@ class JsonSink : public TraceSink {
     w_->header(trace_format::instance_json(s.instance()).dump(), trace_format::params_json(s.options(), o).dump());
   }
   void node(const Solver&, const CTNode& n) override {
-    TraceNodeView v{n.id, n.parent, n.depth, n.status, n.is_bypass, n.cost, n.lb, n.h, n.h_hat, n.d, n.num_conflicts, n.constraints, {}};
+    TraceNodeView v;
+    trace_format::copy_node_fields(n, v);
+    v.constraints = n.constraints;
     for (const PathDelta& d : n.deltas) v.deltas.push_back({d.agent, d.lb, d.path.span()});
     w_->node(v);
   }
@@ -55,7 +57,7 @@ class JsonSink : public TraceSink {
     if (!out_) throw TraceError(path_ + ": writing the trace failed (disk full?)");
     w_.reset();
     out_.close();
-    if (std::rename(tmp_.c_str(), path_.c_str()) != 0) throw TraceError(path_ + ": cannot move the finished trace into place");
+    if (!commit_atomic(tmp_, path_)) throw TraceError(path_ + ": cannot move the finished trace into place");
     done_ = true;
   }
 
@@ -79,8 +81,10 @@ void write_trace(const TraceData& d, std::ostream& out) {
   w.header(trace_format::instance_json(d).dump(), trace_format::params_json(d.params).dump());
   for (const TraceNode& n : d.nodes) {
     if (!n.recorded) continue;
-    TraceNodeView v{n.id, n.parent, n.depth, n.status == NodeStatus::Expanded ? NodeStatus::Open : n.status, n.is_bypass, n.cost, n.lb, n.h,
-                    n.h_hat, n.d, n.num_conflicts, d.constraints_of(n.id), {}};
+    TraceNodeView v;
+    trace_format::copy_node_fields(n, v);
+    if (v.status == NodeStatus::Expanded) v.status = NodeStatus::Open;  // the expand event says it
+    v.constraints = d.constraints_of(n.id);
     for (const TraceDelta& x : d.deltas_of(n.id)) v.deltas.push_back({x.agent, x.lb, d.path_cells(x.path)});
     w.node(v);
     if (n.is_bypass) w.bypass(n.id, n.parent);
@@ -98,10 +102,6 @@ void write_trace(const TraceData& d, std::ostream& out) {
   }
   if (d.solution_node >= 0) w.solution(d.solution_node, d.nodes[d.solution_node].chosen_from, 0);
   w.finish(trace_format::truncation_json(d.truncation).dump(), trace_format::result_json(d.result.stats).dump());
-}
-
-void write_trace_file(const TraceData& d, const std::string& path) {
-  write_file_atomic(path, [&](std::ostream& o) { write_trace(d, o); });
 }
 
 }  // namespace weecbs

@@ -21,9 +21,9 @@ void TraceJsonWriter::header(const std::string& instance_json, const std::string
 void TraceJsonWriter::node(const TraceNodeView& n) {
   sep();
   j_.raw("{\"e\":\"node\",\"id\":").num(n.id).raw(",\"parent\":").num(n.parent).raw(",\"depth\":").num(n.depth);
-  j_.raw(",\"status\":").str(trace_format::status_name(n.status)).raw(",\"bypass\":").boolean(n.bypass);
+  j_.raw(",\"status\":").str(trace_format::status_name(n.status)).raw(",\"bypass\":").boolean(n.is_bypass);
   j_.raw(",\"cost\":").num(n.cost).raw(",\"lb\":").num(n.lb).raw(",\"h\":").num(n.h).raw(",\"h_hat\":").real(n.h_hat);
-  j_.raw(",\"d\":").num(n.d).raw(",\"conflicts\":").num(n.conflicts).raw(",\"constraints\":[");
+  j_.raw(",\"d\":").num(n.d).raw(",\"conflicts\":").num(n.num_conflicts).raw(",\"constraints\":[");
   for (size_t i = 0; i < n.constraints.size(); ++i) {
     const Constraint& c = n.constraints[i];
     const int64_t v[6] = {c.agent, static_cast<int64_t>(c.type), c.cell, c.cell2, c.t0, c.t1};

@@ -18,11 +18,11 @@ namespace weecbs {
 struct TraceNodeView {
   int id = 0, parent = -1, depth = 0;
   NodeStatus status = NodeStatus::Open;
-  bool bypass = false;
+  bool is_bypass = false;
   int64_t cost = 0, lb = 0;
-  int h = 0;
+  int32_t h = 0;
   double h_hat = 0;
-  int d = 0, conflicts = 0;
+  int32_t d = 0, num_conflicts = 0;
   std::span<const Constraint> constraints;
   struct Delta {
     int agent, lb;

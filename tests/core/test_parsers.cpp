@@ -91,12 +91,17 @@ TEST_CASE("scen: a good scen gives the first k agents", "[parse]") {
   REQUIRE(inst.starts[0] == inst.grid.cell(0, 0));  // x = column, y = row
   REQUIRE(inst.goals[1] == inst.grid.cell(2, 0));
   REQUIRE(inst.scen_lines[1] == 3);
+  std::string s10 = testing::write_temp("good10.scen", "version 1.0\n" + row(0, 0, 2, 2));
+  CHECK(load_instance(m, s10, 1).agents() == 1);  // the other MovingAI spelling
 }
 
 TEST_CASE("scen: errors name the problem", "[parse][bad]") {
   CHECK_THAT(scen_error("version 1\n" + row(0, 0, 2, 2), 3), Contains("asked for 3 agents") && Contains("only 1 rows"));
   CHECK_THAT(scen_error("version 1\n" + row(0, 0, 2, 2), 0), Contains("at least 1"));
   CHECK_THAT(scen_error("versio 1\n", 1), Contains("p.scen:1:1") && Contains("must start with 'version 1'"));
+  CHECK_THAT(scen_error("version 7\n" + row(0, 0, 2, 2), 1), Contains("p.scen:1:9") && Contains("unsupported scen version '7'"));
+  CHECK_THAT(scen_error("version\n" + row(0, 0, 2, 2), 1), Contains("p.scen:1:8") && Contains("unsupported scen version ''"));
+  CHECK_THAT(scen_error("version 1.5\n" + row(0, 0, 2, 2), 1), Contains("unsupported scen version '1.5'"));
   CHECK_THAT(scen_error("", 1), Contains("empty scen file"));
   CHECK_THAT(scen_error("version 1\n0\tp.map\t3\t3\t0\t0\n", 1), Contains("p.scen:2:1") && Contains("expected 9 tab-separated fields, got 6"));
   CHECK_THAT(scen_error("version 1\n" + row(0, 0, 2, 2, 4, 3), 1), Contains("p.scen:2") && Contains("4x3"));

@@ -64,6 +64,5 @@ const char* queue_name(Queue q) {
   return "-";
 }
 
-const char* status_text(Status s) { return to_string(s); }
 
 }  // namespace weecbs::viewer

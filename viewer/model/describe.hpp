@@ -18,6 +18,5 @@ std::string conflict_text(const Grid& g, const Conflict& c);
 std::string constraint_text(const Grid& g, const Constraint& c);
 std::string path_text(const Grid& g, std::span<const int32_t> path, size_t max_cells = 64);
 const char* queue_name(Queue q);    // "CLEANUP", "OPEN", "FOCAL"
-const char* status_text(Status s);  // "solved", "timeout", ... as the CLI prints them
 
 }  // namespace weecbs::viewer

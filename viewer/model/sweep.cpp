@@ -2,6 +2,7 @@
 
 #include "weecbs/error.hpp"
 #include "weecbs/stats_csv.hpp"
+#include "weecbs/numbers.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -12,12 +13,7 @@
 namespace weecbs::viewer {
 namespace {
 
-std::string num(double v) {
-  if (std::isinf(v)) return "inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+std::string num(double v) { return num_text(v); }
 
 }  // namespace
 
@@ -45,15 +41,6 @@ bool parse_number_list(const std::string& text, bool allow_inf, std::vector<doub
   }
   if (out.empty()) return error = "the list is empty", false;
   return true;
-}
-
-std::string number_list_text(const std::vector<double>& v) {
-  std::string s;
-  for (size_t i = 0; i < v.size(); ++i) {
-    if (i) s += ',';
-    s += num(v[i]);  // appended, not "," + num: g++ 12 warns -Wrestrict on those
-  }
-  return s;
 }
 
 SweepJob::SweepJob(SweepRequest req) : req_(std::move(req)), start_(std::chrono::steady_clock::now()) {

@@ -43,7 +43,6 @@ struct SweepRequest {
 
 // Parses "inf,16,8,4,2" (spaces allowed); false + message on a bad value.
 bool parse_number_list(const std::string& text, bool allow_inf, std::vector<double>& out, std::string& error);
-std::string number_list_text(const std::vector<double>& v);
 
 class SweepJob {
  public:

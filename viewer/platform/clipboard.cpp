@@ -35,9 +35,4 @@ void install_clipboard() {
 
 void set_clipboard_text(const std::string& text) { ImGui::SetClipboardText(text.c_str()); }
 
-std::string clipboard_text() {
-  const char* t = ImGui::GetClipboardText();
-  return t ? std::string(t) : std::string();
-}
-
 }  // namespace weecbs::platform

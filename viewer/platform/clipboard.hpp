@@ -9,6 +9,5 @@ namespace weecbs::platform {
 void install_clipboard();  // call after ImGui_ImplSDL2_Init*
 
 void set_clipboard_text(const std::string& text);
-std::string clipboard_text();
 
 }  // namespace weecbs::platform

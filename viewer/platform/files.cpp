@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "weecbs/atomic_file.hpp"
+
 #ifdef __EMSCRIPTEN__
 #include <emscripten.h>
 #else
@@ -17,11 +19,7 @@ bool write_file_atomic(const std::string& path, std::string_view bytes, std::str
     if (error) *error = std::string(what) + " " + path + ": " + std::strerror(errno);
     return false;
   };
-#ifdef __EMSCRIPTEN__
-  const std::string tmp = path + ".tmp";
-#else
-  const std::string tmp = path + ".tmp-" + std::to_string(getpid());
-#endif
+  const std::string tmp = atomic_temp_path(path);
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) return fail("cannot create");
   const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
@@ -30,10 +28,7 @@ bool write_file_atomic(const std::string& path, std::string_view bytes, std::str
     std::remove(tmp.c_str());
     return fail("cannot write");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return fail("cannot rename onto");
-  }
+  if (!commit_atomic(tmp, path)) return fail("cannot rename onto");
   return true;
 }
 

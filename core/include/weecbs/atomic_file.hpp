@@ -6,6 +6,13 @@
 
 namespace weecbs {
 
+// The one recipe, also for writers that stream for a whole run (the trace sinks) or report
+// errors their own way (the viewer's platform/files.cpp): write atomic_temp_path(path), then
+// commit_atomic(tmp, path).
+std::string atomic_temp_path(const std::string& path);  // next to path, unique per process
+// Renames tmp over path; on failure removes tmp and returns false.
+bool commit_atomic(const std::string& tmp, const std::string& path);
+
 // Calls fill(stream) and moves the result over `path`. Throws std::runtime_error naming the
 // file when it cannot be written.
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& fill);

@@ -34,7 +34,6 @@ class PathStore {
     int32_t* dst = chunks_.back().get() + used_;
     for (size_t i = 0; i < n; ++i) dst[i] = path[i];
     used_ += n;
-    total_ += n;
     return PathRef{dst, static_cast<int32_t>(n)};
   }
   size_t bytes() const {
@@ -42,7 +41,6 @@ class PathStore {
     for (size_t c : caps_) b += c * sizeof(int32_t);
     return b;
   }
-  size_t total_cells() const { return total_; }
 
  private:
   static constexpr size_t kChunk = 1 << 18;
@@ -50,7 +48,6 @@ class PathStore {
   std::vector<std::unique_ptr<int32_t[]>> chunks_;
   std::vector<size_t> caps_;
   size_t used_ = 0;
-  size_t total_ = 0;
 };
 
 }  // namespace weecbs

@@ -13,6 +13,10 @@
 
 namespace weecbs {
 
+// Slack of every bound comparison against a weight times a bound (w * LB + kEps, w_f * F_best
+// + kEps): products of doubles must not drop a node that is exactly on the bound.
+constexpr double kEps = 1e-9;
+
 enum class LowLevelKind : uint8_t { Focal, WF, WO };
 enum class LBMode : uint8_t { Naive, Improved };
 

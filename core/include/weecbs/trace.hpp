@@ -86,10 +86,9 @@ class TraceRecorder : public Observer {
   bool ended_ = false;
 };
 
-// Writes a TraceData (a live run, or a loaded trace) as a JSON trace; the file version is
-// atomic. Event times are not kept in a TraceData and come out as 0.
+// Writes a TraceData (a live run, or a loaded trace) as a JSON trace (to a file atomically:
+// write_file_atomic). Event times are not kept in a TraceData and come out as 0.
 void write_trace(const TraceData& d, std::ostream& out);
-void write_trace_file(const TraceData& d, const std::string& path);
 
 // Loads a JSON trace into `out`. Throws TraceError naming the file and position for
 // malformed, truncated or inconsistent files and for unknown major versions.
