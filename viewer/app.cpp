@@ -10,6 +10,7 @@
 #include "weecbs/error.hpp"
 #include "weecbs/instance.hpp"
 #include "weecbs/trace.hpp"
+#include "weecbs/numbers.hpp"
 
 #include <unistd.h>
 
@@ -38,12 +39,6 @@ std::string temp_trace_path() {
   return d + "/weecbs-viewer-" + std::to_string(getpid()) + "-" + std::to_string(++n) + ".trace.json";
 }
 
-std::string num_text(double v) {
-  if (std::isinf(v)) return "inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 std::string run_label(const std::string& stem, const SolverOptions& o) {
   std::string s = stem + "-" + to_string(o.high_level);
@@ -105,6 +100,17 @@ App::~App() {
 Run* App::active_run() { return state_.active >= 0 && state_.active < static_cast<int>(state_.runs.size()) ? state_.runs[state_.active].run.get() : nullptr; }
 const Run* App::active_run() const {
   return state_.active >= 0 && state_.active < static_cast<int>(state_.runs.size()) ? state_.runs[state_.active].run.get() : nullptr;
+}
+
+void App::activate_run(int index) {
+  if (index < 0 || index >= static_cast<int>(state_.runs.size())) return;
+  state_.active = index;
+  state_.error.clear();
+}
+
+void App::set_pending_view(std::optional<long long> node, std::optional<double> t) {
+  state_.pending_node = node;
+  state_.pending_time = t;
 }
 
 void App::fail(std::string message) {

@@ -65,8 +65,7 @@ class App {
   bool on_file_dropped(const std::string& path);  // from drop, picker or command line
   std::string state_json() const;                 // for window.weecbsState() and debugging
 
-  const AppState& state() const { return state_; }
-  AppState& state() { return state_; }
+  const AppState& state() const { return state_; }  // read-only: changes go through the actions below
   Run* active_run();
   const Run* active_run() const;
 
@@ -93,6 +92,12 @@ class App {
   bool run_until();    // solve the form's instance until a breakpoint fires (the job pauses)
   void resume_job();   // a paused solve goes on
   bool job_paused() const;
+  // Small state changes for app_link.cpp (links, page commands) and the tests.
+  SolveForm& form() { return state_.form; }              // the Open panel's form, as the user edits it
+  void set_error(std::string e) { state_.error = std::move(e); }  // shown until dismissed (no stderr line)
+  void activate_run(int index);                          // makes run `index` active, clears the error
+  void set_pending_view(std::optional<long long> node, std::optional<double> t);  // applied to the next run
+  void add_breakpoint(const Breakpoint& b);
 
  private:
   bool start_job(std::unique_ptr<Job> job);

@@ -11,6 +11,7 @@
 #include "views/probe.hpp"
 #include "views/raster.hpp"
 #include "views/work_view.hpp"
+#include "weecbs/numbers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -44,12 +45,7 @@ void finish_sweep(AnalysisState& A) {
   A.sweep_job.reset();
 }
 
-std::string num(double v) {
-  if (std::isinf(v)) return "inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+std::string num(double v) { return num_text(v); }
 
 }  // namespace
 
@@ -103,9 +99,11 @@ void App::apply_pending_analysis(Run& r) {
   A.pending_pop.reset();
 }
 
-bool App::job_paused() const {
-  const auto* sj = dynamic_cast<const SolveJob*>(state_.job.get());
-  return sj && sj->paused();
+bool App::job_paused() const { return state_.job && state_.job->paused(); }
+
+void App::add_breakpoint(const Breakpoint& b) {
+  state_.analysis.breaks.list.push_back(b);
+  ++state_.analysis.breaks.version;
 }
 
 void App::on_job_paused() {
@@ -147,18 +145,17 @@ void App::drop_snapshot() {
 }
 
 void App::resume_job() {
-  auto* sj = dynamic_cast<SolveJob*>(state_.job.get());
-  if (!sj || !sj->paused()) return;
-  sj->resume();
+  if (!job_paused()) return;
+  state_.job->resume();
   state_.analysis.paused_handled = false;
   state_.status = state_.job->title();
   if (state_.scripted) {
-    while (sj->step()) {
+    while (state_.job->step()) {
     }
     finish_job();
     return;
   }
-  Job* j = sj;
+  Job* j = state_.job.get();
   worker_.start([j] { return j->step(); });
 }
 

@@ -3,6 +3,7 @@
 #include "app.hpp"
 #include "model/file_names.hpp"
 #include "model/solver_flags.hpp"
+#include "weecbs/numbers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -69,11 +70,6 @@ bool to_double(const std::string& s, double& out) {
   return end == s.c_str() + s.size() && std::isfinite(out) && out >= 0;
 }
 
-std::string num_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 // The run's flags in one canonical spelling, so links and runs compare as text.
 std::string canonical_flags(const SolverOptions& o) { return flags_text(o); }
@@ -146,16 +142,16 @@ std::optional<std::string> share_link_of(const App& app) {
 }
 
 bool open_share_link(App& app, const std::string& text) {
-  AppState& s = app.state();
+  const AppState& s = app.state();
   ShareLink l;
   std::string error;
   if (!parse_share_link(text, l, error)) {
-    s.error = error;
+    app.set_error(error);
     return false;
   }
   const int b = find_bundled(s, l.instance);
   if (b < 0) {
-    s.error = "link: no bundled instance '" + l.instance + "' (File > Bundled instances lists them)";
+    app.set_error("link: no bundled instance '" + l.instance + "' (File > Bundled instances lists them)");
     return false;
   }
   const BundledInstance& inst = s.bundled[b];
@@ -168,7 +164,7 @@ bool open_share_link(App& app, const std::string& text) {
       options = f.options;
       if (l.k <= 0 && f.agents > 0) k = f.agents;
     } catch (const std::exception& e) {
-      s.error = std::string("link: flags: ") + e.what();
+      app.set_error(std::string("link: flags: ") + e.what());
       return false;
     }
   }
@@ -177,7 +173,7 @@ bool open_share_link(App& app, const std::string& text) {
   auto select = [&](Run& r) {
     if (l.node >= 0) {
       if (!r.valid_node(l.node)) {
-        s.error = "link: node " + std::to_string(l.node) + ": the run has nodes 0.." + std::to_string(r.nodes() - 1);
+        app.set_error("link: node " + std::to_string(l.node) + ": the run has nodes 0.." + std::to_string(r.nodes() - 1));
         return false;
       }
       select_node(r, l.node);
@@ -187,13 +183,12 @@ bool open_share_link(App& app, const std::string& text) {
   };
   // the same run already loaded (e.g. the hash changed only its node): no new solve
   for (size_t i = 0; i < s.runs.size(); ++i) {
-    Run& r = *s.runs[i].run;
+    const Run& r = *s.runs[i].run;
     if (is_bundled_run(s, r) && r.source_path == inst.scen_path && (k <= 0 || r.data->agents() == k) &&
         canonical_flags(r.data->params.solver) == want) {
       if (s.job) return false;  // a solve is running: let it end first
-      s.active = static_cast<int>(i);
-      s.error.clear();
-      return select(r);
+      app.activate_run(static_cast<int>(i));
+      return select(*app.active_run());
     }
   }
   if (s.job) {
@@ -201,12 +196,11 @@ bool open_share_link(App& app, const std::string& text) {
     app.wait_for_job();
   }
   if (!app.prepare_scen(inst.scen_path)) return false;
-  s.form.options = options;
-  s.form.agents = std::clamp(k > 0 ? k : s.form.rows, 1, std::max(1, s.form.rows));
-  if (l.node >= 0) s.pending_node = l.node;
-  else s.pending_node.reset();
-  if (l.t >= 0) s.pending_time = l.t;
-  else s.pending_time.reset();
+  SolveForm& form = app.form();
+  form.options = options;
+  form.agents = std::clamp(k > 0 ? k : form.rows, 1, std::max(1, form.rows));
+  app.set_pending_view(l.node >= 0 ? std::optional<long long>(l.node) : std::nullopt,
+                       l.t >= 0 ? std::optional<double>(l.t) : std::nullopt);
   return app.start_solve();
 }
 
@@ -234,19 +228,19 @@ bool app_command(App& app, const std::string& command) {
   if (verb == "agents") {
     int k = 0;
     if (!to_int(arg, k) || k < 1 || app.state().form.rows < 1) return false;
-    app.state().form.agents = std::min(k, app.state().form.rows);
+    app.form().agents = std::min(k, app.state().form.rows);
     return true;
   }
   if (verb == "flags") {
     try {
       const SolverFlags f = parse_solver_flags(split_flags(arg));
-      SolveForm& form = app.state().form;
+      SolveForm& form = app.form();
       form.options = f.options;
       if (f.agents > 0 && form.rows > 0) form.agents = std::min(f.agents, form.rows);
       if (arg.find("--trace-pops") != std::string::npos) form.trace_pops = f.trace_pops;
       return true;
     } catch (const std::exception& e) {
-      app.state().error = std::string("flags: ") + e.what();
+      app.set_error(std::string("flags: ") + e.what());
       return false;
     }
   }

@@ -24,6 +24,11 @@ int main(int argc, char** argv) {
   platform::WindowConfig config;
   config.screenshot = parsed.options.screenshot;
   config.frames = parsed.options.frames;
+  if (parsed.options.width) {
+    config.width = *parsed.options.width, config.height = *parsed.options.height;
+  } else if (parsed.options.screenshot || parsed.options.frames) {
+    config.width = 1280, config.height = 800;  // scripted runs: the same picture on every screen
+  }
 
   // Heap: on the web main() unwinds while the loop still uses the app.
   auto* app = new viewer::App(parsed.options, platform::host());

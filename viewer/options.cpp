@@ -3,28 +3,23 @@
 #include "analysis.hpp"
 #include "model/solver_flags.hpp"
 #include "model/sweep.hpp"
+#include "weecbs/numbers.hpp"
 
-#include <charconv>
-#include <cmath>
-#include <cstdlib>
+#include <limits>
 
 namespace weecbs::viewer {
 namespace {
 
 template <class T>
-bool parse_int(const std::string& s, T& out) {
-  const char* end = s.data() + s.size();
-  auto [ptr, ec] = std::from_chars(s.data(), end, out);
-  return ec == std::errc() && ptr == end;
+bool parse_int(const std::string& s, T& out) {  // weecbs/numbers.hpp, narrowed to T
+  long long x = 0;
+  if (!parse_integer(s, x) || x < static_cast<long long>(std::numeric_limits<T>::min()) ||
+      x > static_cast<long long>(std::numeric_limits<T>::max()))
+    return false;
+  return out = static_cast<T>(x), true;
 }
 
-bool parse_double(const std::string& s, double& out) {
-  // strtod: from_chars for doubles is fine in g++ 12 but not in emscripten 3.1.6's libc++.
-  if (s.empty()) return false;
-  char* end = nullptr;
-  out = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && std::isfinite(out);
-}
+bool parse_double(const std::string& s, double& out) { return parse_number(s, out); }
 
 }  // namespace
 
@@ -39,6 +34,8 @@ std::string usage() {
          "  --select-node N   select CT node N at start\n"
          "  --time T          show timestep T at start\n"
          "  --print-state     print the app state (JSON) to stdout at exit\n"
+         "  --size WxH        window size in pixels (default: 1280x800 with --screenshot or --frames, else\n"
+         "                    most of the screen)\n"
          "  --panel P         open an analysis panel: " + panel_names() + "\n"
          "  --select-search N select low-level search N (and its CT node); --pop P its pop P (default: the last)\n"
          "  --sweep-r LIST    r sweep of the first run, e.g. inf,16,8,4,2 (--sweep-wh LIST: w_h values, default 4;\n"
@@ -111,6 +108,14 @@ ParseResult parse_options(const std::vector<std::string>& args) {
       r.options.sweep_csv = *v;
     } else if (flag == "--sweep-no-baseline") {
       r.options.sweep_no_baseline = true;
+    } else if (flag == "--size") {
+      auto v = value();
+      const size_t x = v ? v->find('x') : std::string::npos;
+      long long w = 0, h = 0;
+      if (x == std::string::npos || !parse_integer(v->substr(0, x), w) || !parse_integer(v->substr(x + 1), h) || w < 64 || h < 64 ||
+          w > 16384 || h > 16384)
+        return fail("--size needs WIDTHxHEIGHT in pixels (64..16384), e.g. 1600x1000");
+      r.options.width = static_cast<int>(w), r.options.height = static_cast<int>(h);
     } else if (flag == "--select-search") {
       auto v = value();
       int n = 0;

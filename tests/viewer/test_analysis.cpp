@@ -266,8 +266,7 @@ TEST_CASE("app: s / j / k step the linked cursor, b steps to breakpoint hits, a 
   // b: the next hit of "the chosen node's cost rises"
   Breakpoint cost;
   cost.kind = BreakKind::CostRises;
-  app.state().analysis.breaks.list.push_back(cost);
-  ++app.state().analysis.breaks.version;
+  app.add_breakpoint(cost);
   select_node(*run, 0);
   ImGui::GetIO().AddInputCharacter('b');
   h.frame(draw);

@@ -51,3 +51,14 @@ TEST_CASE("options: every solver flag of weecbs is a viewer flag, listed in its 
   CHECK(parse_options({"--panel", "compare"}).ok());
   CHECK(parse_options({"--panel", "nope"}).error == "--panel needs one of replay, work, sweep, compare, breakpoints");
 }
+
+TEST_CASE("options: --size WxH", "[options]") {
+  auto r = parse_options({"--size", "1600x1000"});
+  REQUIRE(r.ok());
+  CHECK(r.options.width == 1600);
+  CHECK(r.options.height == 1000);
+  CHECK_FALSE(parse_options({}).options.width.has_value());
+  CHECK(parse_options({"--size", "1600"}).error.find("--size needs WIDTHxHEIGHT") == 0);
+  CHECK_FALSE(parse_options({"--size", "10x10"}).ok());
+  CHECK_FALSE(parse_options({"--size", "800x-1"}).ok());
+}

@@ -32,6 +32,11 @@ class Job {
   // After step() returned false: the run, or null with error() saying why.
   virtual std::unique_ptr<Run> take_run() = 0;
   virtual std::string error() const = 0;
+  // A job stopped at a breakpoint (only solves have them): it waits, not finished, until
+  // resume(); pause_reason() says which breakpoint fired.
+  virtual bool paused() const { return false; }
+  virtual std::string pause_reason() const { return {}; }
+  virtual void resume() {}
 };
 
 }  // namespace weecbs::viewer

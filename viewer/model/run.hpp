@@ -1,6 +1,6 @@
 // One loaded run: the trace model (from a file or an in-app solve) plus what the views derive
 // from it. Derived data that is expensive (tree layout, selected node's paths and conflicts,
-// the map texture) is cached here and rebuilt when its inputs change; views only read it.
+// the low-level replay) is cached here and rebuilt when its inputs change; views only read it.
 #pragma once
 
 #include "model/cursor.hpp"
@@ -53,8 +53,6 @@ struct Run {
   Cursor cursor;
   Playback playback;
   ReplayPlayback replay_play;  // the low-level replay's own play / speed (pops per second)
-  std::shared_ptr<void> map_texture;  // GL texture of the grid (opaque; freed by its deleter)
-  bool map_texture_tried = false;     // creation failed or no GPU (headless): draw cells instead
 
   uint64_t serial;  // unique per Run object: caches keyed by a run survive address reuse
 

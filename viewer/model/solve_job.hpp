@@ -46,9 +46,10 @@ class SolveJob : public Job {
   // Run until a breakpoint: step() returns false at the end of the solver step where one
   // fired, with the job paused (not finished); a step with several hits pauses once per hit. While paused (no step() running) the UI may
   // copy the model; resume() lets the next step() go on.
-  bool paused() const { return paused_; }
+  bool paused() const override { return paused_; }
+  std::string pause_reason() const override { return hit_.why; }
   const BreakHit& hit() const { return hit_; }
-  void resume() { paused_ = false; }
+  void resume() override { paused_ = false; }
   std::unique_ptr<Run> snapshot_run() const;  // a copy of the model so far, as a run
   const std::string& label() const { return req_.label; }
 

@@ -36,9 +36,9 @@ struct Ctx {
   ImVec2 corner(int c) const { return pz.to_screen(origin, static_cast<float>(g.col(c)), static_cast<float>(g.row(c))); }
 };
 
-void ensure_texture(Run& run, const platform::Host& host) {
-  if (run.map_texture || run.map_texture_tried) return;
-  run.map_texture_tried = true;
+void ensure_texture(const Run& run, MapUi& ui, const platform::Host& host) {
+  if (ui.texture || ui.texture_tried) return;
+  ui.texture_tried = true;
   if (!host.create_texture) return;
   const Grid& g = run.data->grid;
   std::vector<uint32_t> px(static_cast<size_t>(g.cells()));
@@ -46,17 +46,17 @@ void ensure_texture(Run& run, const platform::Host& host) {
   ImTextureID id = host.create_texture(g.width, g.height, px.data());
   if (!id) return;
   auto destroy = host.destroy_texture;
-  run.map_texture = std::shared_ptr<void>(id, [destroy](void* p) {
+  ui.texture = std::shared_ptr<void>(id, [destroy](void* p) {
     if (destroy) destroy(p);
   });
 }
 
-void draw_grid(const Ctx& x, Run& run, const MapUi& ui, int c0, int r0, int c1, int r1) {
+void draw_grid(const Ctx& x, const MapUi& ui, int c0, int r0, int c1, int r1) {
   const Grid& g = x.g;
   const ImVec2 a = x.pz.to_screen(x.origin, 0, 0);
   const ImVec2 b = x.pz.to_screen(x.origin, static_cast<float>(g.width), static_cast<float>(g.height));
-  if (run.map_texture) {
-    x.dl->AddImage(run.map_texture.get(), a, b);
+  if (ui.texture) {
+    x.dl->AddImage(ui.texture.get(), a, b);
   } else {
     // no texture (headless tests, no GPU): walls as rectangles, visible ones only
     x.dl->AddRectFilled(a, b, colors::kFree);
@@ -297,7 +297,7 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
     }
   }
 
-  ensure_texture(run, host);
+  ensure_texture(run, ui, host);
   CanvasFrame f = canvas("##map", ui.pz);
   probe("map_canvas");
   if (ui.fitted_for != &run || ui.fit_request) {
@@ -313,7 +313,7 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
   const int c1 = std::clamp(static_cast<int>(std::ceil(ui.pz.world_x(f.min, f.max.x))), 0, g.width);
   const int r0 = std::clamp(static_cast<int>(std::floor(ui.pz.world_y(f.min, f.min.y))), 0, g.height);
   const int r1 = std::clamp(static_cast<int>(std::ceil(ui.pz.world_y(f.min, f.max.y))), 0, g.height);
-  draw_grid(x, run, ui, c0, r0, c1, r1);
+  draw_grid(x, ui, c0, r0, c1, r1);
   const bool replay = ui.show_replay && cur.search >= 0 && cur.search < static_cast<int>(d.searches.size());
   const ReplayCache* rc = replay ? &replay_state(run) : nullptr;
   if (rc) draw_heat(x, *rc, c0, r0, c1, r1);

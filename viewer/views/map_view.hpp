@@ -9,6 +9,8 @@
 #include "platform/host.hpp"
 #include "views/canvas.hpp"
 
+#include <memory>
+
 namespace weecbs::viewer {
 
 enum class PathsShown : int { All = 0, Highlighted = 1, None = 2 };
@@ -26,6 +28,8 @@ struct MapUi {
   bool show_old_path = true;  // the replanned agent's path before this node
   bool show_replay = true;    // the selected low-level search: expanded set, trail, popped node
   int hovered_agent = -1;
+  std::shared_ptr<void> texture;  // GL texture of the run's grid (opaque; freed by its deleter)
+  bool texture_tried = false;     // creation failed or no GPU (headless): draw cells instead
   int hovered_cell = -1;
   int drawn_agents = 0, drawn_path_points = 0;  // last frame (bench, tests)
   bool drawn_split_rectangle = false;            // last frame: the node's rectangle split outlined
