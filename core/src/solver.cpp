@@ -9,9 +9,6 @@
 #include "conflict_detect.hpp"
 
 namespace weecbs {
-namespace {
-constexpr double kEps = 1e-9;
-}
 
 Search::Search(const Instance& inst, const SolverOptions& opt, Observer* obs) : inst_(inst), opt_(effective_options(opt)), obs_(obs) {
   deadline_.set_clock(opt_.clock);
@@ -148,10 +145,11 @@ void Search::step_preprocess() {
     auto run = [this](GridBfs* bfs, size_t from, size_t to) {
       for (size_t a = from; a < to; ++a) bfs->run(inst_.goals[a], dist_.data.data() + a * static_cast<size_t>(dist_.cells));
     };
-    const size_t mid = preprocess_next_ + batch / 2, end = preprocess_next_ + batch;
+    const size_t end = preprocess_next_ + batch;
 #ifdef __EMSCRIPTEN__
     run(bfs_.get(), preprocess_next_, end);
 #else
+    const size_t mid = preprocess_next_ + batch / 2;
     if (batch >= 4 && std::thread::hardware_concurrency() > 1) {
       std::thread helper(run, bfs2_.get(), mid, end);
       run(bfs_.get(), preprocess_next_, mid);
