@@ -100,6 +100,12 @@ class App {
   void activate_run(int index);                          // makes run `index` active, clears the error
   void set_pending_view(std::optional<long long> node, std::optional<double> t);  // applied to the next run
   void add_breakpoint(const Breakpoint& b);
+  // The course (app_lessons.cpp): the Lessons panel's own state and what a step changes.
+  LessonUi& lessons() { return state_.lessons; }
+  MapUi* active_map_ui();                  // the active run's map pane (lesson highlights, clicks)
+  void request_relayout() { state_.relayout = true; }  // re-tile the panels next frame
+  void set_sweep_lists(const std::string& rs, const std::string& whs);  // the r sweep's r and w_h lists
+  void show_step_panes(bool stats, bool keep_analysis);  // Inspector or Stats; analysis panel kept or closed
 
  private:
   bool start_job(std::unique_ptr<Job> job);

@@ -44,13 +44,12 @@ const LessonStep& run_step(const Lesson& l, int step) {
 
 // The step's run is there: select its node, time, search and pop; highlights; panel.
 void finish_step(App& app) {
-  AppState& S = app.state();
-  LessonUi& L = S.lessons;
+  LessonUi& L = app.lessons();
   L.pending = false;
   const LessonStep* s = L.current_step();
   Run* r = app.active_run();
-  if (!s || !r) return;
-  LoadedRun& lr = S.runs[S.active];
+  MapUi* mu = app.active_map_ui();
+  if (!s || !r || !mu) return;
   const TraceData& d = *r->data;
   std::string err;
   const int node = s->node >= 0 ? s->node : (d.solution_node >= 0 ? d.solution_node : 0);
@@ -59,7 +58,7 @@ void finish_step(App& app) {
   r->playback.playing = false;
   r->cursor.agent = -1;
   r->cursor.t = 0;
-  lr.map.marked_cells.clear();
+  mu->marked_cells.clear();
   if (s->search >= 0 && r->valid_node(node)) {
     const auto& searches = d.nodes[node].searches;
     if (s->search < static_cast<int>(searches.size())) select_search(*r, searches[s->search], s->pop);
@@ -70,8 +69,8 @@ void finish_step(App& app) {
     if (n.has_split) {
       r->cursor.t = n.split.t;
       r->cursor.agent = n.split.a1;
-      if (n.split.cell1 >= 0) lr.map.marked_cells.push_back(n.split.cell1);
-      if (n.split.cell2 >= 0) lr.map.marked_cells.push_back(n.split.cell2);
+      if (n.split.cell1 >= 0) mu->marked_cells.push_back(n.split.cell1);
+      if (n.split.cell2 >= 0) mu->marked_cells.push_back(n.split.cell2);
     } else {
       err += "node " + std::to_string(node) + " was not split (split: true)\n";
     }
@@ -82,24 +81,16 @@ void finish_step(App& app) {
     else err += "agent " + std::to_string(s->agent) + ": the run has " + std::to_string(d.agents()) + " agents\n";
   }
   for (const auto& [row, col] : s->cells) {
-    if (d.grid.in_bounds(row, col)) lr.map.marked_cells.push_back(d.grid.cell(row, col));
+    if (d.grid.in_bounds(row, col)) mu->marked_cells.push_back(d.grid.cell(row, col));
     else err += "cell (" + std::to_string(row) + "," + std::to_string(col) + ") is off the map\n";
   }
   // the panel: the Inspector or the Stats under the lesson, or an analysis panel under the map
   Panel p = Panel::Replay;
   if (parse_panel(s->panel, p)) {
-    if (!s->sweep_r.empty()) std::snprintf(S.analysis.sweep.rs, sizeof S.analysis.sweep.rs, "%s", s->sweep_r.c_str());
-    if (!s->sweep_wh.empty()) std::snprintf(S.analysis.sweep.whs, sizeof S.analysis.sweep.whs, "%s", s->sweep_wh.c_str());
+    app.set_sweep_lists(s->sweep_r, s->sweep_wh);
     app.open_panel(p);
-  } else if (S.analysis.show) {
-    S.analysis.show = false;
-    S.relayout = true;
   }
-  const bool stats = s->panel == "stats";
-  if (S.show_stats != stats || S.show_inspector == stats) S.relayout = true;
-  S.show_stats = stats;
-  S.show_inspector = !stats;
-  S.show_map = S.show_tree = true;
+  app.show_step_panes(s->panel == "stats", parse_panel(s->panel, p));
   L.base_agent = r->cursor.agent;
   L.base_node = r->cursor.node;
   L.step_error = err + check_expectations(*s, *r);
@@ -125,11 +116,11 @@ void answer_choice(LessonUi& L, int choice) {
 
 // clicks that answer an agent / node / cell question
 void watch_clicks(App& app) {
-  AppState& S = app.state();
-  LessonUi& L = S.lessons;
+  LessonUi& L = app.lessons();
   const LessonStep* s = L.current_step();
   Run* r = app.active_run();
-  if (!s || !r || L.pending || S.job) return;
+  MapUi* mu = app.active_map_ui();
+  if (!s || !r || !mu || L.pending || app.state().job) return;
   const LessonQuestion& q = s->question;
   if (q.kind == QuestionKind::Agent && r->cursor.agent != L.base_agent) {
     L.base_agent = r->cursor.agent;
@@ -139,17 +130,16 @@ void watch_clicks(App& app) {
     L.base_node = r->cursor.node;
     attempt(L, r->cursor.node == q.answer, "node " + std::to_string(r->cursor.node));
   }
-  MapUi& mu = S.runs[S.active].map;
-  if (q.kind == QuestionKind::Cell && mu.clicked_cell >= 0) {
+  if (q.kind == QuestionKind::Cell && mu->clicked_cell >= 0) {
     const Grid& g = r->data->grid;
-    const int c = mu.clicked_cell;
+    const int c = mu->clicked_cell;
     attempt(L, g.row(c) == q.answer_row && g.col(c) == q.answer_col, "cell (" + std::to_string(g.row(c)) + "," + std::to_string(g.col(c)) + ")");
   }
-  mu.clicked_cell = -1;
+  mu->clicked_cell = -1;
 }
 
 bool go_next(App& app) {
-  LessonUi& L = app.state().lessons;
+  LessonUi& L = app.lessons();
   const Lesson* l = L.current();
   if (!l) return false;
   if (L.step + 1 < static_cast<int>(l->steps.size())) return open_lesson_step(app, L.lesson, L.step + 1);
@@ -158,12 +148,12 @@ bool go_next(App& app) {
 }
 
 bool go_back(App& app) {
-  LessonUi& L = app.state().lessons;
+  LessonUi& L = app.lessons();
   return L.current() && L.step > 0 && open_lesson_step(app, L.lesson, L.step - 1);
 }
 
 bool follow(App& app, const std::string& target) {
-  LessonUi& L = app.state().lessons;
+  LessonUi& L = app.lessons();
   std::string id;
   int step = -1;
   if (!parse_link_target(target, id, step)) return false;
@@ -174,8 +164,8 @@ bool follow(App& app, const std::string& target) {
 }  // namespace
 
 bool lessons_init(App& app, const Options& o, const platform::Host& host) {
-  AppState& S = app.state();
-  LessonUi& L = S.lessons;
+  const AppState& S = app.state();
+  LessonUi& L = app.lessons();
   L.lessons = load_lessons(lessons_dir(), &L.errors);
   for (const std::string& e : L.errors) std::fprintf(stderr, "weecbs-viewer: %s\n", e.c_str());
   if (host.load_setting) L.progress.parse(host.load_setting("lessons"));
@@ -187,7 +177,7 @@ bool lessons_init(App& app, const Options& o, const platform::Host& host) {
 }
 
 bool open_lesson_step(App& app, const std::string& id, int step) {
-  AppState& S = app.state();
+  const AppState& S = app.state();
   const int i = lesson_index(S.lessons, id);
   if (i < 0) {
     std::string known;
@@ -195,24 +185,26 @@ bool open_lesson_step(App& app, const std::string& id, int step) {
       if (!known.empty()) known += ", ";
       known += l.id;
     }
-    S.error = "lesson '" + id + "': no such lesson (" + (known.empty() ? std::string("none loaded from ") + lessons_dir() : known) + ")";
-    std::fprintf(stderr, "weecbs-viewer: %s\n", S.error.c_str());
+    const std::string e = "lesson '" + id + "': no such lesson (" + (known.empty() ? std::string("none loaded from ") + lessons_dir() : known) + ")";
+    std::fprintf(stderr, "weecbs-viewer: %s\n", e.c_str());
+    app.set_error(e);
     return false;
   }
   return open_lesson_step(app, i, step);
 }
 
 bool open_lesson_step(App& app, int lesson, int step) {
-  AppState& S = app.state();
-  LessonUi& L = S.lessons;
+  const AppState& S = app.state();
+  LessonUi& L = app.lessons();
   if (lesson < 0 || lesson >= static_cast<int>(L.lessons.size())) return false;
   const Lesson& l = L.lessons[lesson];
   if (step < 0 || step >= static_cast<int>(l.steps.size())) {
-    S.error = "lesson '" + l.id + "': step " + std::to_string(step + 1) + ": it has steps 1.." + std::to_string(l.steps.size());
-    std::fprintf(stderr, "weecbs-viewer: %s\n", S.error.c_str());
+    const std::string e = "lesson '" + l.id + "': step " + std::to_string(step + 1) + ": it has steps 1.." + std::to_string(l.steps.size());
+    std::fprintf(stderr, "weecbs-viewer: %s\n", e.c_str());
+    app.set_error(e);
     return false;
   }
-  if (L.lesson != lesson) S.relayout = true;  // the panel docks
+  if (L.lesson != lesson) app.request_relayout();  // the panel docks
   L.show = true;
   L.start_screen = false;
   L.lesson = lesson;
@@ -250,8 +242,8 @@ bool lessons_docked(const App& app) {
 }
 
 void lessons_frame(App& app) {
-  AppState& S = app.state();
-  LessonUi& L = S.lessons;
+  const AppState& S = app.state();
+  LessonUi& L = app.lessons();
   if (L.pending && !S.job) finish_step(app);
   if (L.start_screen && !S.runs.empty()) {  // a run opened from the start screen: the course gives way
     L.start_screen = false;
@@ -287,7 +279,7 @@ void lessons_frame(App& app) {
       open_lesson_step(app, li, first_unseen(L, li));
     }
     if (a.open_lesson >= 0) open_lesson_step(app, a.open_lesson, first_unseen(L, a.open_lesson));
-    if (a.course) L.lesson = -1, L.step = -1, S.relayout = true;
+    if (a.course) L.lesson = -1, L.step = -1, app.request_relayout();
     if (a.next) go_next(app);
     if (a.back) go_back(app);
     if (a.choice >= 0) answer_choice(L, a.choice);
@@ -295,7 +287,7 @@ void lessons_frame(App& app) {
   } else {
     ImGui::End();
   }
-  if (!open) L.show = false, S.relayout = true;
+  if (!open) L.show = false, app.request_relayout();
   if (S.relayout) L.replace = true;  // an action here re-tiled after this window was placed: place it next frame
 }
 
@@ -321,7 +313,7 @@ bool open_lesson_link(App& app, const std::string& text) {
     if (key == "step") {
       char* end = nullptr;
       const long v = std::strtol(value.c_str(), &end, 10);
-      if (value.empty() || *end || v < 1 || v > 1000) return app.state().error = "link: step must be a step number >= 1, not '" + value + "'", false;
+      if (value.empty() || *end || v < 1 || v > 1000) return app.set_error("link: step must be a step number >= 1, not '" + value + "'"), false;
       step = static_cast<int>(v);
     }
   }
@@ -337,7 +329,7 @@ std::string lesson_link_of(const App& app) {
 }
 
 bool lesson_command(App& app, const std::string& arg) {
-  LessonUi& L = app.state().lessons;
+  LessonUi& L = app.lessons();
   const size_t sp = arg.find(' ');
   const std::string verb = arg.substr(0, sp), rest = sp == std::string::npos ? "" : arg.substr(sp + 1);
   if (verb == "next") return go_next(app);
@@ -397,6 +389,26 @@ std::string lessons_state_json(const App& app) {
   errors += ']';
   o.raw("load_errors", errors);
   return o.text();
+}
+
+// App's part of the course: what a step may change in the app's state.
+MapUi* App::active_map_ui() {
+  return state_.active >= 0 && state_.active < static_cast<int>(state_.runs.size()) ? &state_.runs[state_.active].map : nullptr;
+}
+
+void App::set_sweep_lists(const std::string& rs, const std::string& whs) {
+  SweepUi& w = state_.analysis.sweep;
+  if (!rs.empty()) std::snprintf(w.rs, sizeof w.rs, "%s", rs.c_str());
+  if (!whs.empty()) std::snprintf(w.whs, sizeof w.whs, "%s", whs.c_str());
+}
+
+void App::show_step_panes(bool stats, bool keep_analysis) {
+  AppState& S = state_;
+  if (!keep_analysis && S.analysis.show) S.analysis.show = false, S.relayout = true;
+  if (S.show_stats != stats || S.show_inspector == stats) S.relayout = true;
+  S.show_stats = stats;
+  S.show_inspector = !stats;
+  S.show_map = S.show_tree = true;
 }
 
 }  // namespace weecbs::viewer
