@@ -108,6 +108,7 @@ std::string check_policy(const Policy& p) {
   if (!(p.w_so >= 1.0) || std::isinf(p.w_so)) return "suboptimality w_so must be a finite number >= 1";
   if (!(p.w_h >= 1.0) || std::isinf(p.w_h)) return "w_h must be a finite number >= 1";
   if (std::isnan(p.r) || p.r < 0) return "r must be >= 0 (or inf)";
+  if (p.r_adaptive && p.kind != LowLevelKind::WF) return std::string("--r adaptive needs the wf low level, got ") + to_string(p.kind);
   if (p.kind == LowLevelKind::WO && p.w_h > p.w_so + 1e-12)
     return "wo needs 1 <= w_h <= w_so (its focal bound is w_so / w_h), got w_h " + std::to_string(p.w_h) + " > w_so " + std::to_string(p.w_so);
   return {};

@@ -90,10 +90,12 @@ SolverOptions effective_options(const SolverOptions& o) {
     e.policy.kind = LowLevelKind::WO;
     e.policy.w_so = e.policy.w_h;
     e.policy.lb = LBMode::Naive;
+    e.policy.r_adaptive = false;
   }
   if (e.high_level == HighLevel::CBSPP) {  // WO-EECBS with a huge w_so: the root is (weighted) PP
     e.policy.kind = LowLevelKind::WO;
     e.policy.w_so = 10000;
+    e.policy.r_adaptive = false;
   }
   return e;
 }

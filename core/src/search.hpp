@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "adaptive_r.hpp"
 #include "constraint_table.hpp"
 #include "ct_node.hpp"
 #include "ct_queues.hpp"
@@ -178,6 +179,7 @@ class Search {
   StartDistances start_dist_;  // earliest arrivals that prove a rectangle sound
   std::unique_ptr<GridBfs> bfs_, bfs2_;  // two for the threaded preprocessing
   int search_id_ = 0;
+  AdaptiveR adaptive_r_;  // --r adaptive: r per planning search (used only when policy.r_adaptive)
 
   double err_cost_sum_ = 0, err_dist_sum_ = 0;  // EECBS online learning of h^
   int64_t err_count_ = 0;

@@ -325,9 +325,19 @@ bool Search::plan(int agent, int node_id, bool soft, PathDelta& out) {
     const size_t limit = static_cast<size_t>(opt_.memory_limit_mb) << 20, used = memory_bytes();
     q.max_nodes = used >= limit ? 0 : (limit - used) / 160;
   }
-  if (obs_) obs_->ll_begin(LLBegin{sid, node_id, agent, ct_.size(), &opt_.policy});
+  const Policy* policy = &opt_.policy;
+  Policy chosen;  // --r adaptive: this search's r
+  int arm = -1;
+  if (opt_.policy.r_adaptive) {
+    arm = adaptive_r_.choose(stats_.ll_expanded + stats_.heuristic_ll_expanded, stats_.ll_calls, stats_.hl_expanded);
+    chosen = opt_.policy;
+    chosen.r = AdaptiveR::r_of(arm);
+    policy = &chosen;
+  }
+  if (obs_) obs_->ll_begin(LLBegin{sid, node_id, agent, ct_.size(), policy});
   const double t0 = deadline_.elapsed();
-  const LLResult& r = ll_.run(q, opt_.policy, &deadline_, obs_);
+  const LLResult& r = ll_.run(q, *policy, &deadline_, obs_);
+  if (arm >= 0 && r.found) adaptive_r_.observe(arm, r.expanded, r.conflicts, q.h[q.start]);
   stats_.ll_time_s += deadline_.elapsed() - t0;
   ++stats_.ll_calls;
   stats_.ll_expanded += static_cast<int64_t>(r.expanded);

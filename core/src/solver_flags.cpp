@@ -58,14 +58,21 @@ const SolverFlag kFlags[] = {
        f.suboptimality_given = true;
      },
      [](const O& o, std::string& out) { add(out, "-w", num_text(o.policy.w_so)); }},
-    {"--r", nullptr, V, FlagValue::Number, "R", "relative conflict weight for wf (number >= 0 or inf; default inf)",
+    {"--r", nullptr, V, FlagValue::Number, "R|adaptive",
+     "relative conflict weight for wf (number >= 0 or inf; default inf); adaptive:\nthe solver picks r per low-level search (docs/solver.md)",
      [](F& f, S flag, S v) {
-       double r = number(flag, v, true);
-       if (r < 0) throw UsageError("--r must be >= 0 (or inf), got " + std::to_string(r));
-       f.options.policy.r = r;
+       if (v == "adaptive") {
+         f.options.policy.r_adaptive = true;
+         return;
+       }
+       double d = 0;
+       if (!parse_number(v, d, true)) throw UsageError(flag + " needs a number, 'inf' or 'adaptive', got '" + v + "'");
+       if (d < 0) throw UsageError("--r must be >= 0 (or inf, or adaptive), got " + std::to_string(d));
+       f.options.policy.r = d;
+       f.options.policy.r_adaptive = false;
      },
      [](const O& o, std::string& out) {
-       if (o.policy.kind == LowLevelKind::WF) add(out, "--r", num_text(o.policy.r));
+       if (o.policy.kind == LowLevelKind::WF) add(out, "--r", o.policy.r_adaptive ? std::string("adaptive") : num_text(o.policy.r));
      }},
     {"--wh", nullptr, V, FlagValue::Number, "WH", "cost-to-go weight w_h (default 1)",
      [](F& f, S flag, S v) {

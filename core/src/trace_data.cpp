@@ -82,7 +82,7 @@ void TraceData::mark_solution(int node, Queue q) {
   solution_node = node;
 }
 
-TraceSearch& TraceData::begin_search(int id, int node, int agent, int num_constraints) {
+TraceSearch& TraceData::begin_search(int id, int node, int agent, int num_constraints, double r) {
   if (static_cast<int>(searches.size()) <= id) searches.resize(static_cast<size_t>(id) + 1);
   TraceSearch& s = searches[id];
   s = TraceSearch{};
@@ -90,6 +90,7 @@ TraceSearch& TraceData::begin_search(int id, int node, int agent, int num_constr
   s.node = node;
   s.agent = agent;
   s.num_constraints = num_constraints;
+  s.r = r;
   s.pop_begin = pops.size();
   if (node >= 0) node_slot(node).searches.push_back(id);
   return s;

@@ -44,7 +44,7 @@ class DataSink : public TraceSink {
   void expand(const CTNode& n, Queue q, int order, const Conflict& c, double) override { d_.mark_expanded(n.id, order, q, &c); }
   void solution(const CTNode& n, Queue q, double) override { d_.mark_solution(n.id, q); }
   void bypass(const CTNode&) override {}
-  void search_begin(const LLBegin& b, double) override { cur_ = d_.begin_search(b.search_id, b.ct_node, b.agent, b.num_constraints).id; }
+  void search_begin(const LLBegin& b, double) override { cur_ = d_.begin_search(b.search_id, b.ct_node, b.agent, b.num_constraints, b.r()).id; }
   void pop(const LLPop& p) override { d_.pops.push(p.cell, p.t, p.g, p.h, p.c, p.f_open, p.f_focal, p.open_size, p.focal_size, p.f_best); }
   void search_end(const LLEnd& e, uint64_t pops_recorded, double) override {
     TraceSearch& s = d_.searches[cur_];

@@ -44,7 +44,7 @@ json params_json(const TraceParams& p) {
 
 json params_json(const SolverOptions& o, const TraceOptions& t) {
   return json{{"high_level", to_string(o.high_level)}, {"low_level", to_string(o.policy.kind)}, {"w_so", o.policy.w_so},
-              {"r", real(o.policy.r)}, {"w_h", o.policy.w_h}, {"lb", to_string(o.policy.lb)}, {"target_conflicts", o.target_conflicts},
+              {"r", real(o.policy.r)}, {"r_adaptive", o.policy.r_adaptive}, {"w_h", o.policy.w_h}, {"lb", to_string(o.policy.lb)}, {"target_conflicts", o.target_conflicts},
               {"prioritize", o.prioritize}, {"bypass", o.bypass}, {"target_reasoning", o.target_reasoning},
               {"corridor_reasoning", o.corridor_reasoning}, {"rectangle_reasoning", o.rectangle_reasoning},
               {"rectangle_kind", to_string(o.rectangle_kind)}, {"heuristic", to_string(o.heuristic)},

@@ -43,7 +43,7 @@ class JsonSink : public TraceSink {
   void solution(const CTNode& n, Queue q, double t_us) override { w_->solution(n.id, q, t_us); }
   void bypass(const CTNode& b) override { w_->bypass(b.id, b.parent); }
   void search_begin(const LLBegin& b, double t_us) override {
-    w_->search_begin(b.search_id, b.ct_node, b.agent, b.num_constraints, t_us);
+    w_->search_begin(b.search_id, b.ct_node, b.agent, b.num_constraints, b.r(), t_us);
     t_begin_ = t_us;
   }
   void pop(const LLPop& p) override { w_->pop(p.cell, p.t, p.g, p.h, p.c, p.f_open, p.f_focal, p.open_size, p.focal_size, p.f_best); }
@@ -86,7 +86,7 @@ void write_trace(const TraceData& d, std::ostream& out) {
     if (n.is_bypass) w.bypass(n.id, n.parent);
   }
   for (const TraceSearch& s : d.searches) {
-    w.search_begin(s.id, s.node, s.agent, s.num_constraints, 0);
+    w.search_begin(s.id, s.node, s.agent, s.num_constraints, s.r, 0);
     const PopColumns& p = d.pops;
     for (uint64_t i = s.pop_begin; i < s.pop_begin + s.pop_count; ++i)
       w.pop(p.cell[i], p.t[i], p.g[i], p.h[i], p.c[i], p.f_open[i], p.f_focal[i], p.open[i], p.focal[i], p.f_best[i]);

@@ -341,6 +341,7 @@ class Reader : public nlohmann::json_sax<json> {
     o.policy.w_so = get_real(p, "w_so", "params");
     o.policy.w_h = get_real(p, "w_h", "params");
     o.policy.r = get_real(p, "r", "params");
+    o.policy.r_adaptive = opt(p, "r_adaptive", false, "params");
     o.target_conflicts = get<bool>(p, "target_conflicts", "params");
     o.prioritize = get<bool>(p, "prioritize", "params");
     o.bypass = get<bool>(p, "bypass", "params");
@@ -481,7 +482,9 @@ class Reader : public nlohmann::json_sax<json> {
       const int id = node_id_checked(get<int64_t>(e, "id", where()));
       const int node = get<int32_t>(e, "node", where());
       if (node < -1 || node > max_id_) fail(file_, where(), "bad CT node " + std::to_string(node));
-      TraceSearch& s = d_.begin_search(id, node, agent_checked(get<int64_t>(e, "agent", where())), get<int32_t>(e, "constraints", where()));
+      TraceSearch& s = d_.begin_search(id, node, agent_checked(get<int64_t>(e, "agent", where())), get<int32_t>(e, "constraints", where()),
+                                      e.contains("r") ? get_real(e, "r", where()) : std::numeric_limits<double>::quiet_NaN());
+      if (!std::isnan(s.r) && !(s.r >= 0)) fail(file_, where(), "r must be >= 0 or \"inf\"");
       s.found = get<bool>(e, "found", where());
       s.aborted = opt(e, "aborted", false, where());
       s.lb = get<int32_t>(e, "lb", where());

@@ -24,7 +24,7 @@ std::vector<std::string> words(const std::string& s) {
 bool same(const SolverOptions& a, const SolverOptions& b) {
   return a.high_level == b.high_level && a.policy.kind == b.policy.kind && a.policy.w_so == b.policy.w_so &&
          (a.policy.kind != LowLevelKind::WF || a.policy.r == b.policy.r || (std::isinf(a.policy.r) && std::isinf(b.policy.r))) &&
-         a.policy.w_h == b.policy.w_h && (a.policy.kind != LowLevelKind::WO || a.policy.lb == b.policy.lb) &&
+         a.policy.r_adaptive == b.policy.r_adaptive && a.policy.w_h == b.policy.w_h && (a.policy.kind != LowLevelKind::WO || a.policy.lb == b.policy.lb) &&
          a.target_conflicts == b.target_conflicts && a.prioritize == b.prioritize && a.bypass == b.bypass &&
          a.target_reasoning == b.target_reasoning && a.corridor_reasoning == b.corridor_reasoning &&
          a.rectangle_reasoning == b.rectangle_reasoning && (!a.rectangle_reasoning || a.rectangle_kind == b.rectangle_kind) &&

@@ -4,6 +4,7 @@
 // one predictable branch per CT node. Define WEECBS_NO_HOOKS to compile every hook out
 // (used only to measure that cost).
 #include <cstdint>
+#include <limits>
 #include <span>
 
 #include "weecbs/policy.hpp"
@@ -22,7 +23,9 @@ struct LLBegin {
   int ct_node = -1;  // node the search plans for (-1 for prioritized planning)
   int agent = 0;
   int num_constraints = 0;
-  const Policy* policy = nullptr;
+  const Policy* policy = nullptr;  // this search's (with --r adaptive, its r is the one chosen)
+  // The wf r the search runs with; NaN for the other policies.
+  double r() const { return policy && policy->kind == LowLevelKind::WF ? policy->r : std::numeric_limits<double>::quiet_NaN(); }
 };
 
 struct LLPop {

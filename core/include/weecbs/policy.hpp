@@ -3,7 +3,8 @@
 // lower bound LB the search returns. One search (low_level.hpp) runs every policy.
 //   focal: OPEN by f = g + h, FOCAL by c (ties f, h), w_f = w_so, LB = F_best
 //   wf:    OPEN by f = g + h, FOCAL by g + w_h * (h + r * c) (ties f), w_f = w_so, LB = F_best;
-//          r = inf orders FOCAL by c, then g + w_h * h
+//          r = inf orders FOCAL by c, then g + w_h * h; r_adaptive: the solver picks r per
+//          low-level search (core/src/adaptive_r.hpp), r is then what that search ran with
 //   wo:    OPEN by g + w_h * h, FOCAL by c, w_f = w_so / w_h,
 //          LB naive = F_best / w_h, improved = (F_best + (w_h - 1) * g_min) / w_h
 #include <cmath>
@@ -22,6 +23,7 @@ struct Policy {
   double w_h = 1.0;
   double r = std::numeric_limits<double>::infinity();
   LBMode lb = LBMode::Naive;
+  bool r_adaptive = false;  // --r adaptive (wf only): r chosen per low-level search
 
   double w_f() const { return kind == LowLevelKind::WO ? w_so / w_h : w_so; }
   bool r_infinite() const { return std::isinf(r); }

@@ -5,6 +5,7 @@
 // solve (TraceRecorder + DataSink) or from a trace file (read_trace), so the viewer has one
 // model whichever way the run arrived.
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -20,7 +21,7 @@
 namespace weecbs {
 
 constexpr int kTraceMajor = 1;
-constexpr int kTraceMinor = 0;
+constexpr int kTraceMinor = 1;  // 1.1: a search's "r", params' "r_adaptive"
 constexpr const char* kTraceFormat = "weecbs-trace";
 
 struct TracePath {
@@ -61,6 +62,7 @@ struct TraceSearch {
   int32_t node = -1;
   int32_t agent = 0;
   int32_t num_constraints = 0;
+  double r = std::numeric_limits<double>::quiet_NaN();  // wf's r this search ran with (NaN: not recorded)
   bool found = false;
   bool aborted = false;
   int32_t lb = 0;
@@ -130,7 +132,7 @@ class TraceData {
   void set_node(const TraceNode& n, std::span<const Constraint> cons, std::span<const TraceDelta> ds);
   void mark_expanded(int node, int order, Queue q, const Conflict* split);
   void mark_solution(int node, Queue q);
-  TraceSearch& begin_search(int id, int node, int agent, int num_constraints);
+  TraceSearch& begin_search(int id, int node, int agent, int num_constraints, double r);
 
   // --- queries the viewer needs ---
   std::span<const int32_t> path_cells(const TracePath& p) const { return {cells.data() + p.begin, p.size}; }

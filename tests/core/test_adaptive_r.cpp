@@ -1,0 +1,203 @@
+// --r adaptive (core/src/adaptive_r.hpp): the flag's parse, the w_so bound and validity on
+// benchmark and brute-forced tiny instances (ECBS and EECBS), determinism, the rule's own
+// choices, and the r of every search in the trace.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "adaptive_r.hpp"
+#include "helpers.hpp"
+#include "weecbs/error.hpp"
+#include "weecbs/solver_flags.hpp"
+#include "weecbs/trace.hpp"
+#include "weecbs/trace_data.hpp"
+
+using namespace weecbs;
+
+namespace {
+
+SolverOptions adaptive(HighLevel hl, double w, double wh = 8) {
+  SolverOptions o = testing::options(hl, LowLevelKind::WF, w, INFINITY, wh, 60);
+  o.policy.r_adaptive = true;
+  return o;
+}
+
+bool on_ladder(double r) {
+  for (double x : AdaptiveR::kLadder)
+    if (r == x) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("adaptive r: the flag parses, prints back and rejects bad values", "[adaptive][flags]") {
+  SolverFlags f = parse_solver_flags({"--low-level", "wf", "--r", "adaptive"});
+  CHECK(f.options.policy.r_adaptive);
+  CHECK(flags_text(f.options).find("--r adaptive") != std::string::npos);
+  CHECK(parse_solver_flags({"--low-level", "wf", "--r=adaptive"}).options.policy.r_adaptive);
+  // a later number overrides it, and the other way round
+  CHECK(!parse_solver_flags({"--low-level", "wf", "--r", "adaptive", "--r", "5"}).options.policy.r_adaptive);
+  CHECK(parse_solver_flags({"--low-level", "wf", "--r", "5", "--r", "adaptive"}).options.policy.r_adaptive);
+  CHECK_THROWS_WITH(parse_solver_flags({"--r", "adaptiv"}), "--r needs a number, 'inf' or 'adaptive', got 'adaptiv'");
+  CHECK_THROWS_WITH(parse_solver_flags({"--r", "-1"}), Catch::Contains("--r must be >= 0"));
+  CHECK_THROWS_WITH(parse_solver_flags({"--r", "adaptive"}), "--r adaptive needs the wf low level, got focal");
+  CHECK_THROWS_WITH(parse_solver_flags({"--low-level", "wo", "--r", "adaptive"}), "--r adaptive needs the wf low level, got wo");
+  CHECK_THROWS_AS(parse_solver_flags({"--r"}), UsageError);
+}
+
+TEST_CASE("adaptive r: the rule starts at r = 4, explores ladder neighbours and follows the cost", "[adaptive]") {
+  AdaptiveR a;
+  // r = 8 (arm 3) is cheap, everything else costly: the rule must settle on it.
+  std::vector<int> picks;
+  for (int call = 0; call < 200; ++call) {
+    const int arm = a.choose(1000 * call, call, call / 2);
+    picks.push_back(arm);
+    REQUIRE(arm >= 0);
+    REQUIRE(arm < AdaptiveR::kArms);
+    const uint64_t nodes = arm == 3 ? 100 : 400;
+    a.observe(arm, nodes, arm == 3 ? 1 : 2, 9);
+  }
+  CHECK(picks[0] == AdaptiveR::kStartArm);
+  CHECK(a.best() == 3);
+  int greedy = 0, explore = 0;
+  for (size_t i = 100; i < picks.size(); ++i) (picks[i] == 3 ? greedy : explore)++;
+  CHECK(explore == 100 / AdaptiveR::kExplorePeriod);  // one call in kExplorePeriod explores
+  CHECK(greedy == 100 - explore);
+  // kappa is the LL nodes per CT expansion once enough CT nodes have been expanded
+  AdaptiveR b;
+  b.choose(5000, 10, 20);
+  CHECK(b.kappa() == Approx(250.0));
+  b.choose(5000, 10, 2);  // warm-up: two planning calls' worth per expansion
+  CHECK(b.kappa() == Approx(1000.0));
+}
+
+TEST_CASE("adaptive r: the w_so bound and valid solutions, ECBS and EECBS", "[adaptive][bench]") {
+  struct Case {
+    const char* map;
+    int scen, k;
+  };
+  const Case cases[] = {{"random-32-32-20", 1, 60}, {"random-32-32-10", 2, 80}, {"empty-32-32", 3, 100}, {"den312d", 1, 60},
+                        {"ht_chantry", 2, 40},      {"den520d", 1, 40},         {"Paris_1_256", 3, 40}, {"empty-48-48", 4, 80}};
+  int n = 0;
+  for (const Case& c : cases) {
+    Instance inst = load_instance(testing::bench_map(c.map), testing::bench_scen(c.map, c.scen), c.k);
+    INFO(c.map << " scen " << c.scen << " k " << c.k);
+    for (HighLevel hl : {HighLevel::ECBS, HighLevel::EECBS})
+      for (double w : {1.1, 1.5, 2.0}) testing::solve_checked(inst, adaptive(hl, w, n % 2 ? 8 : 2));
+    ++n;
+  }
+  REQUIRE(n == 8);
+}
+
+TEST_CASE("adaptive r: cost <= w_so * optimal on brute-forced tiny instances", "[adaptive]") {
+  std::mt19937 rng(18);
+  int compared = 0;
+  for (int trial = 0; trial < 30 && compared < 12; ++trial) {
+    std::vector<std::string> rows(4, std::string(5, '.'));
+    std::bernoulli_distribution blocked(0.15);
+    for (auto& r : rows)
+      for (auto& ch : r) ch = blocked(rng) ? '@' : '.';
+    std::vector<std::pair<int, int>> free;
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 5; ++x)
+        if (rows[y][x] == '.') free.push_back({y, x});
+    std::shuffle(free.begin(), free.end(), rng);
+    const int k = 3;
+    if (static_cast<int>(free.size()) < 2 * k) continue;
+    Instance inst;
+    try {
+      inst = testing::make(rows, {free.begin(), free.begin() + k}, {free.begin() + k, free.begin() + 2 * k});
+    } catch (const std::exception&) {
+      continue;  // a goal unreachable
+    }
+    const int64_t opt = testing::brute_force_soc(inst);
+    if (opt < 0) continue;
+    INFO("trial " << trial << " optimal " << opt);
+    for (HighLevel hl : {HighLevel::ECBS, HighLevel::EECBS})
+      for (double w : {1.0, 1.2, 2.0}) {
+        SolverOptions o = adaptive(hl, w, 4);
+        o.node_limit = 100000;
+        const Stats st = testing::solve_checked(inst, o);
+        REQUIRE(st.cost <= w * static_cast<double>(opt) + 1e-9);
+        if (w == 1.0) REQUIRE(st.cost == opt);
+      }
+    ++compared;
+  }
+  REQUIRE(compared >= 8);
+}
+
+TEST_CASE("adaptive r: the same seed gives the same run", "[adaptive][determinism]") {
+  Instance inst = load_instance(testing::bench_map("random-32-32-20"), testing::bench_scen("random-32-32-20", 2), 120);
+  for (HighLevel hl : {HighLevel::ECBS, HighLevel::EECBS}) {
+    SolverOptions o = adaptive(hl, 2);
+    o.seed = 7;
+    Solver a(inst, o), b(inst, o);
+    a.solve();
+    b.solve();
+    REQUIRE(a.stats().status == Status::Solved);
+    REQUIRE(a.stats().cost == b.stats().cost);
+    REQUIRE(a.stats().hl_expanded == b.stats().hl_expanded);
+    REQUIRE(a.stats().hl_generated == b.stats().hl_generated);
+    REQUIRE(a.stats().ll_calls == b.stats().ll_calls);
+    REQUIRE(a.stats().ll_expanded == b.stats().ll_expanded);
+    REQUIRE(testing::to_vectors(a.solution_paths()) == testing::to_vectors(b.solution_paths()));
+  }
+}
+
+TEST_CASE("adaptive r: the trace records each search's r, file and live, and round-trips", "[adaptive][trace]") {
+  Instance inst = load_instance(testing::bench_map("random-32-32-20"), testing::bench_scen("random-32-32-20", 1), 100);
+  const SolverOptions o = adaptive(HighLevel::EECBS, 2);
+  TraceOptions to;
+  to.path = testing::temp_path("adaptive.json");
+  to.max_pops_per_search = 0;
+  TraceData live;
+  Stats st;
+  {
+    TraceRecorder rec(to);
+    Solver s(inst, o, &rec);
+    rec.begin(s);
+    s.solve();
+    rec.end(s);
+    st = s.stats();
+  }
+  {
+    TraceRecorder rec(TraceOptions{}, make_data_sink(live));
+    Solver s(inst, o, &rec);
+    rec.begin(s);
+    s.solve();
+    rec.end(s);
+  }
+  REQUIRE(st.status == Status::Solved);
+  const TraceData file = read_trace(to.path);
+  std::ostringstream out;
+  write_trace(live, out);
+  const TraceData again = read_trace_string(out.str(), "live.json");
+  for (const TraceData* d : {&file, static_cast<const TraceData*>(&live), &again}) {
+    REQUIRE(d->params.solver.policy.r_adaptive);
+    REQUIRE(static_cast<int64_t>(d->searches.size()) == st.ll_calls);
+    std::set<double> used;
+    for (const TraceSearch& s : d->searches) {
+      REQUIRE(on_ladder(s.r));
+      used.insert(s.r);
+    }
+    CHECK(used.size() >= 2);  // it explores
+  }
+  for (size_t i = 0; i < file.searches.size(); ++i) {
+    REQUIRE(file.searches[i].r == live.searches[i].r);
+    REQUIRE(again.searches[i].r == live.searches[i].r);
+  }
+  // a fixed-r wf run records that r on every search; focal runs record none
+  TraceData fixed, focal;
+  for (auto [opt, data] : {std::pair{testing::options(HighLevel::EECBS, LowLevelKind::WF, 2, 5, 8), &fixed},
+                           std::pair{testing::options(HighLevel::EECBS, LowLevelKind::Focal, 2), &focal}}) {
+    TraceRecorder rec(TraceOptions{}, make_data_sink(*data));
+    Solver s(inst, opt, &rec);
+    rec.begin(s);
+    s.solve();
+    rec.end(s);
+  }
+  for (const TraceSearch& s : fixed.searches) REQUIRE(s.r == 5);
+  for (const TraceSearch& s : focal.searches) REQUIRE(std::isnan(s.r));
+}
