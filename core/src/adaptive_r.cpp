@@ -4,33 +4,47 @@
 
 namespace weecbs {
 
-int AdaptiveR::choose(int64_t ll_nodes, int64_t ll_calls, int64_t ct_expanded) {
-  // The price of a conflict: low-level nodes per CT expansion. Before the high level has
-  // expanded enough nodes, assume each expansion costs two planning calls (its two children).
-  if (ct_expanded >= kKappaWarmup) kappa_ = static_cast<double>(ll_nodes) / static_cast<double>(ct_expanded);
-  else kappa_ = ll_calls > 0 ? 2.0 * static_cast<double>(ll_nodes) / static_cast<double>(ll_calls) : 0.0;
+double AdaptiveR::cost(const Sums& s) const {
+  if (s.n == 0) return 0;
+  const double n = s.nodes / s.n, c = s.conflicts / s.n;
+  return n + c * (k_ * n + h_);
+}
 
-  int best = best_;
-  for (int a = 0; a < kArms; ++a)
-    if (arms_[a].n > 0 && (arms_[best].n == 0 || cost(a) < cost(best))) best = a;
-  best_ = best;
+int AdaptiveR::choose(const Work& w) {
+  const int64_t ct_calls = w.ll_calls - w.root_calls;
+  k_ = w.ct_expanded > 0 && ct_calls > 0 ? static_cast<double>(ct_calls) / static_cast<double>(w.ct_expanded) : 2.0;
+  h_ = w.ct_expanded > 0 ? static_cast<double>(w.heuristic_nodes) / static_cast<double>(w.ct_expanded) / (w.mean_dist + 1) : 0.0;
+
+  if (probe_arm_ >= 0 && probe_.n >= kSamples) {  // judge the neighbour against the concurrent calls
+    if (cur_.n > 0 && cost(probe_) < (1 - kMargin) * cost(cur_)) {
+      best_ = probe_arm_;
+      ++moves_;
+      cur_ = probe_;
+    }
+    probe_ = Sums{};
+    probe_arm_ = -1;
+  }
 
   const int64_t call = calls_++;
   if (call % kExplorePeriod != kExplorePeriod - 1) return best_;
-  const int64_t e = explored_++;
-  int arm = (e % 2 == 0) ? best_ - 1 : best_ + 1;
-  if (arm < 0) arm = best_ + 1;
-  if (arm >= kArms) arm = best_ - 1;
-  return arm;
+  if (probe_arm_ < 0) {  // a new neighbour: alternate down and up
+    const int64_t e = explored_++;
+    int arm = (e % 2 == 0) ? best_ - 1 : best_ + 1;
+    if (arm < 0) arm = best_ + 1;
+    if (arm >= kArms) arm = best_ - 1;
+    probe_arm_ = arm;
+    cur_ = Sums{};  // compare with the current arm's calls from now on
+  }
+  return probe_arm_;
 }
 
 void AdaptiveR::observe(int arm, uint64_t expanded, int conflicts, int dist) {
-  Arm& s = arms_[arm];
   const double per = 1.0 / (std::max(dist, 0) + 1.0);
+  Sums& s = arm == probe_arm_ && arm != best_ ? probe_ : cur_;
+  if (&s == &cur_ && arm != best_) return;  // a probe judged while its search ran
+  s.nodes += static_cast<double>(expanded) * per;
+  s.conflicts += static_cast<double>(conflicts) * per;
   ++s.n;
-  const double w = std::max(1.0 / static_cast<double>(s.n), kMinWeight);
-  s.nodes += w * (static_cast<double>(expanded) * per - s.nodes);
-  s.conflicts += w * (static_cast<double>(conflicts) * per - s.conflicts);
 }
 
 }  // namespace weecbs

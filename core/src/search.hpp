@@ -180,6 +180,7 @@ class Search {
   std::unique_ptr<GridBfs> bfs_, bfs2_;  // two for the threaded preprocessing
   int search_id_ = 0;
   AdaptiveR adaptive_r_;  // --r adaptive: r per planning search (used only when policy.r_adaptive)
+  AdaptiveR::Work adaptive_work_;
 
   double err_cost_sum_ = 0, err_dist_sum_ = 0;  // EECBS online learning of h^
   int64_t err_count_ = 0;

@@ -47,30 +47,28 @@ TEST_CASE("adaptive r: the flag parses, prints back and rejects bad values", "[a
   CHECK_THROWS_AS(parse_solver_flags({"--r"}), UsageError);
 }
 
-TEST_CASE("adaptive r: the rule starts at r = 4, explores ladder neighbours and follows the cost", "[adaptive]") {
+TEST_CASE("adaptive r: the rule starts at r = 4, probes ladder neighbours and walks to the cheaper r", "[adaptive]") {
+  // Calls cost 400 nodes and leave 2 conflicts below r = 8 (arm 3), 100 nodes and 1 conflict
+  // at r = 8, 800 nodes and 0 conflicts above it: the walk must climb to r = 8 and stay.
   AdaptiveR a;
-  // r = 8 (arm 3) is cheap, everything else costly: the rule must settle on it.
   std::vector<int> picks;
-  for (int call = 0; call < 200; ++call) {
-    const int arm = a.choose(1000 * call, call, call / 2);
+  for (int call = 0; call < 400; ++call) {
+    AdaptiveR::Work w;
+    w.ll_calls = call, w.root_calls = 50, w.ct_expanded = call / 4, w.mean_dist = 9;
+    const int arm = a.choose(w);
     picks.push_back(arm);
     REQUIRE(arm >= 0);
     REQUIRE(arm < AdaptiveR::kArms);
-    const uint64_t nodes = arm == 3 ? 100 : 400;
-    a.observe(arm, nodes, arm == 3 ? 1 : 2, 9);
+    a.observe(arm, arm == 3 ? 100 : arm < 3 ? 400 : 800, arm == 3 ? 1 : arm < 3 ? 2 : 0, 9);
   }
   CHECK(picks[0] == AdaptiveR::kStartArm);
   CHECK(a.best() == 3);
-  int greedy = 0, explore = 0;
-  for (size_t i = 100; i < picks.size(); ++i) (picks[i] == 3 ? greedy : explore)++;
-  CHECK(explore == 100 / AdaptiveR::kExplorePeriod);  // one call in kExplorePeriod explores
-  CHECK(greedy == 100 - explore);
-  // kappa is the LL nodes per CT expansion once enough CT nodes have been expanded
-  AdaptiveR b;
-  b.choose(5000, 10, 20);
-  CHECK(b.kappa() == Approx(250.0));
-  b.choose(5000, 10, 2);  // warm-up: two planning calls' worth per expansion
-  CHECK(b.kappa() == Approx(1000.0));
+  CHECK(a.moves() == 1);
+  int greedy = 0, probes = 0;
+  for (size_t i = 200; i < picks.size(); ++i) (picks[i] == 3 ? greedy : probes)++;
+  CHECK(probes == 200 / AdaptiveR::kExplorePeriod);  // one call in kExplorePeriod probes
+  CHECK(greedy == 200 - probes);
+  CHECK(a.calls_per_expansion() == Approx(349.0 / 99));
 }
 
 TEST_CASE("adaptive r: the w_so bound and valid solutions, ECBS and EECBS", "[adaptive][bench]") {
