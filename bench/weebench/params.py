@@ -20,6 +20,7 @@ DEFAULTS = {
     "time_limit": 60.0,
     "memory_limit_mb": 0,  # 0: no limit passed to the solver
     "node_limit": 0,       # 0: none
+    "clock": "wall",       # the solver's --clock (wall or cpu)
 }
 
 CHOICES = {
@@ -28,10 +29,13 @@ CHOICES = {
     "lb": ("naive", "improved"),
     "rectangle": ("off", "sg", "rm"),
     "heuristic": ("zero", "cg", "dg", "wdg"),
+    "clock": ("wall", "cpu"),
 }
 
 
 def _number(name, v):
+    if name == "r" and v == "adaptive":  # --r adaptive: the solver picks r per low-level search
+        return v
     if isinstance(v, str) and v.lower() in ("inf", "infinity"):
         return math.inf
     if isinstance(v, bool) or not isinstance(v, (int, float)):
@@ -98,6 +102,8 @@ def solver_args(p):
         a += ["--rectangle", p["rectangle"]]
     if p["heuristic"] != "wdg":
         a += ["--heuristic", p["heuristic"]]
+    if p.get("clock", "wall") != "wall":
+        a += ["--clock", p["clock"]]
     if p["memory_limit_mb"]:
         a += ["--memory-limit", str(p["memory_limit_mb"])]
     if p["node_limit"]:

@@ -2,7 +2,7 @@
 import os
 import time
 
-from . import csvlog, fmt as F, groups as G, paper_values as PV, plots as PL, stats as St
+from . import csvlog, fmt as F, groups as G, oracle as OR, paper_values as PV, plots as PL, stats as St
 from .atomic import write_atomic
 
 TARGET_TITLE = {True: "target conflicts counted (the paper's original code: Tables 1-4)",
@@ -131,7 +131,8 @@ def success_section(rows, name):
     return out
 
 
-SECTIONS = {"speedup": speedup_section, "llstats": llstats_section, "success": success_section}
+SECTIONS = {"speedup": speedup_section, "llstats": llstats_section, "success": success_section,
+            "oracle": OR.oracle_section}
 
 
 def overview(rows_by_sweep):

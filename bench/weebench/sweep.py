@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 from . import params as P
 
-TABLE_KINDS = ("speedup", "llstats", "success")
+TABLE_KINDS = ("speedup", "llstats", "success", "oracle")
 
 
 @dataclass(frozen=True)
@@ -47,7 +47,7 @@ class Run:
     def run_id(self):
         # Everything that changes what the solver does or how the row is read, nothing else.
         key = [self.sweep, self.setting.label, self.setting.axes_key, self.map, self.scen_kind, self.scen, self.agents,
-               sorted((k, P.fmt(v)) for k, v in self.setting.params.items())]
+               sorted((k, P.fmt(v)) for k, v in self.setting.params.items() if (k, v) != ("clock", "wall"))]  # old ids kept
         return hashlib.sha1(json.dumps(key).encode()).hexdigest()[:16]
 
 

@@ -67,7 +67,7 @@ const SolverFlag kFlags[] = {
        }
        double d = 0;
        if (!parse_number(v, d, true)) throw UsageError(flag + " needs a number, 'inf' or 'adaptive', got '" + v + "'");
-       if (d < 0) throw UsageError("--r must be >= 0 (or inf, or adaptive), got " + std::to_string(d));
+       if (d < 0) throw UsageError("--r must be >= 0 (or inf), got " + std::to_string(d));
        f.options.policy.r = d;
        f.options.policy.r_adaptive = false;
      },

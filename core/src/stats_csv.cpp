@@ -32,7 +32,7 @@ std::string stats_csv_row(const Instance& inst, const SolverOptions& o, const St
 std::string stats_csv_row(const std::string& map, const std::string& scen, int agents, const SolverOptions& o, const Stats& s) {
   std::ostringstream r;
   r << base_name(map) << "," << base_name(scen) << "," << agents << "," << to_string(o.high_level) << ","
-    << to_string(o.policy.kind) << "," << num(o.policy.w_so) << "," << num(o.policy.r) << "," << num(o.policy.w_h) << ","
+    << to_string(o.policy.kind) << "," << num(o.policy.w_so) << "," << (o.policy.r_adaptive ? std::string("adaptive") : num(o.policy.r)) << "," << num(o.policy.w_h) << ","
     << to_string(o.policy.lb) << "," << o.target_conflicts << "," << o.prioritize << "," << o.bypass << "," << o.target_reasoning << ","
     << o.seed << "," << num(o.time_limit) << "," << to_string(s.status) << "," << num(s.runtime_s) << "," << num(s.preprocess_s) << ","
     << s.cost << "," << s.lb << "," << s.root_lb << "," << s.root_cost << "," << s.hl_expanded << "," << s.hl_generated << ","

@@ -85,7 +85,8 @@ bad "--wh must be >= 1, got 0.5" -m "$M" -a "$S" -k 3 --low-level wo -w 2 --wh 0
 bad "--r must be >= 0 (or inf), got -1" -m "$M" -a "$S" -k 3 --low-level wf --r -1
 bad "--rectangle must be sg or rm, got 'rs'" -m "$M" -a "$S" -k 3 --rectangle rs
 bad "--heuristic must be zero, cg, dg or wdg, got 'h'" -m "$M" -a "$S" -k 3 --heuristic h
-bad "--r needs a number or 'inf', got 'nan'" -m "$M" -a "$S" -k 3 --low-level wf --r nan
+bad "--r needs a number, 'inf' or 'adaptive', got 'nan'" -m "$M" -a "$S" -k 3 --low-level wf --r nan
+bad "--r adaptive needs the wf low level, got focal" -m "$M" -a "$S" -k 3 --r adaptive
 bad "-t must be a positive number of seconds" -m "$M" -a "$S" -k 3 -t -1
 bad "--memory-limit must be >= 1 (MB)" -m "$M" -a "$S" -k 3 --memory-limit 0
 bad "--node-limit must be >= 1" -m "$M" -a "$S" -k 3 --node-limit 0
@@ -103,7 +104,7 @@ bad "cannot write the stats file: folder $tmp/nope does not exist" -m "$M" -a "$
 "$weecbs" -m "$src/maps/corridor-swap.map" -a "$src/maps/corridor-swap.scen" -k 2 --quiet --trace "$tmp/good.json" >/dev/null
 expect 0 "" trace-info "$tmp/good.json"
 grep -q "^result: solved cost=15" "$tmp/out" || { echo "FAIL: trace-info output"; cat "$tmp/out"; fails=$((fails + 1)); }
-sed 's/"version":"1.0"/"version":"2.0"/' "$tmp/good.json" >"$tmp/v2.json"
+sed 's/"version":"1.1"/"version":"2.0"/' "$tmp/good.json" >"$tmp/v2.json"
 head -c 2000 "$tmp/good.json" >"$tmp/cut.json"
 grep -v '"result"' "$tmp/good.json" | sed '$ s/,$//' >"$tmp/noresult.json"
 echo '}' >>"$tmp/noresult.json"

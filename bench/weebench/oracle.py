@@ -1,0 +1,130 @@
+"""`table = "oracle"`: adaptive r against every fixed r and the per-instance best fixed r (an
+oracle no user has), as issue 18 asks (bench/sweeps/adaptive-r.toml).
+
+The rows of one axes key (e.g. one w_so) are split by the sweep file's `train_scens` (tuned on)
+and `report_scens` (reported; the goals are judged here only). Per instance (map, scen, agents,
+seed) a setting's time is its runtime when solved, else its time limit (charged, as in
+stats.compare); the oracle's time is the least time over the fixed-r settings. The adaptive
+setting is the one whose solver row says r = adaptive; fixed settings are the others with a
+numeric r; "r = 5" is the setting with r = 5.
+"""
+import glob
+import math
+import os
+
+from . import fmt as F, groups as G, stats as St
+
+DIFFER = 1.05  # "differ by more than 5%": max / min time > 1.05
+
+
+def _sweep_doc(name):
+    from . import sweep as S
+    root = os.path.join(os.path.dirname(__file__), "..", "sweeps")
+    for f in glob.glob(os.path.join(root, "**", "*.toml"), recursive=True):
+        try:
+            doc = S.load_file(f)
+        except (OSError, ValueError):
+            continue
+        if str(doc.get("name")) == name:
+            return doc
+    return {}
+
+
+def _indices(v):
+    if isinstance(v, dict):
+        return set(range(int(v["start"]), int(v["stop"]) + 1))
+    return {int(x) for x in v or []}
+
+
+def _time(row, limit):
+    return St.runtime(row) if St.is_solved(row) else limit
+
+
+def _key(r):
+    return (r["map"], r["scen_index"], int(r["agents"]), r["seed"])
+
+
+def compare(rows):
+    """Statistics of the adaptive setting in `rows` (one axes key) against r = 5 and the oracle."""
+    adaptive = sorted({r["setting"] for r in rows if r["r"] == "adaptive"})
+    fixed = {}
+    for r in rows:
+        if r["r"] != "adaptive":
+            try:
+                fixed[r["setting"]] = float(r["r"])
+            except ValueError:
+                continue
+    if not adaptive or not fixed:
+        return None
+    a_set = adaptive[0]
+    r5 = next((s for s, v in fixed.items() if v == 5), None)
+    by = {}
+    for r in rows:
+        by.setdefault(_key(r), {})[r["setting"]] = r
+    limit = max(float(r["time_limit"]) for r in rows)
+    ratios_oracle, ratios_r5, wins, differ = [], [], 0, 0
+    solved = {"adaptive": 0, "r = 5": 0, "oracle": 0}
+    best_r = {}
+    for k, got in sorted(by.items()):
+        if a_set not in got:
+            continue
+        t_a = _time(got[a_set], limit)
+        t_fixed = {s: _time(got[s], limit) if s in got else limit for s in fixed}
+        best = min(t_fixed, key=lambda s: (t_fixed[s], fixed[s]))
+        t_o = t_fixed[best]
+        if t_o >= limit and t_a >= limit:
+            continue  # nobody solved it
+        best_r[fixed[best]] = best_r.get(fixed[best], 0) + 1
+        solved["adaptive"] += St.is_solved(got[a_set])
+        solved["oracle"] += any(St.is_solved(got.get(s)) for s in fixed)
+        ratios_oracle.append(t_a / t_o)
+        if r5 is not None:
+            t5 = t_fixed[r5]
+            solved["r = 5"] += St.is_solved(got.get(r5))
+            ratios_r5.append(t_a / t5)
+            if max(t_a, t5) / min(t_a, t5) > DIFFER:
+                differ += 1
+                wins += t_a < t5
+    n = len(ratios_oracle)
+    return {"n": n, "solved": solved, "differ": differ, "wins": wins / differ if differ else math.nan,
+            "median_oracle": St.median(ratios_oracle), "geomean_oracle": St.geomean(ratios_oracle),
+            "worst_r5": max(ratios_r5) if ratios_r5 else math.nan, "median_r5": St.median(ratios_r5),
+            "best_r": best_r, "adaptive": a_set}
+
+
+def oracle_section(rows, name):
+    doc = _sweep_doc(name)
+    train, report = _indices(doc.get("train_scens")), _indices(doc.get("report_scens"))
+    out = [f"Training scens: {sorted(train) or 'not named'}; report scens: {sorted(report) or 'all'}. "
+           "Times: the solver's runtime (the clock of the sweep's `clock`), unsolved runs charged the time limit; "
+           "oracle = the best fixed r per instance.", ""]
+    body, maps_body = [], []
+    for ax_key, arows in G.by(rows, lambda r: r["axes"]).items():
+        for part, scens in (("report", report), ("train", train)):
+            sel = [r for r in arows if (int(r["scen_index"]) in scens) or (part == "report" and not scens)]
+            c = compare(sel) if sel else None
+            if not c:
+                continue
+            s = c["solved"]
+            goals = (c["wins"] >= 0.6, s["adaptive"] >= s["r = 5"], c["median_oracle"] <= 1.25, c["worst_r5"] <= 2.0)
+            body.append([ax_key.replace(";", ", ") or "-", part, c["n"], f"{c['differ']}: {F.pct(c['wins'])}",
+                         f"{s['adaptive']} / {s['r = 5']} / {s['oracle']}", F.num(c["median_oracle"]),
+                         F.num(c["geomean_oracle"]), F.num(c["median_r5"]), F.num(c["worst_r5"]),
+                         ", ".join(f"{F.num(r)}: {n}" for r, n in sorted(c["best_r"].items())),
+                         "yes" if part == "report" and all(goals) else ("no" if part == "report" else "-")])
+            if part == "report":
+                for m in G.maps_in_order(sel):
+                    cm = compare([r for r in sel if G.map_name(r) == m])
+                    if cm:
+                        maps_body.append([ax_key.replace(";", ", ") or "-", m, cm["n"], F.pct(cm["wins"]), F.num(cm["median_oracle"]),
+                                          F.num(cm["worst_r5"]), f"{cm['solved']['adaptive']} / {cm['solved']['r = 5']}"])
+    if not body:
+        return ["No adaptive and fixed-r rows to compare.", ""]
+    out.append(F.table(["axes", "scens", "instances", "adaptive beats r = 5 (of those differing > 5%)",
+                        "solved adaptive / r = 5 / oracle", "median adaptive / oracle", "geo mean adaptive / oracle",
+                        "median adaptive / r = 5", "worst adaptive / r = 5", "oracle's r (instances)",
+                        "goals met (>= 60%, solved >=, <= 1.25, <= 2)"], body))
+    out += ["", "Per map (report scens):", "",
+            F.table(["axes", "map", "instances", "beats r = 5", "median adaptive / oracle", "worst adaptive / r = 5",
+                     "solved adaptive / r = 5"], maps_body), ""]
+    return out

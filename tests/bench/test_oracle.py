@@ -1,0 +1,49 @@
+"""bench report's adaptive-r comparison (weebench/oracle.py) against hand-computed examples."""
+import math
+import unittest
+
+import helpers as H  # noqa: F401  (puts bench/ on sys.path)
+from weebench import columns, oracle
+
+
+def row(setting, r, scen, status, runtime, agents=10):
+    x = dict.fromkeys(columns.ALL, "")
+    x.update({"setting": setting, "r": r, "map": "m.map", "scen_index": str(scen), "agents": str(agents), "seed": "0",
+              "status": status, "runtime_s": str(runtime), "time_limit": "10", "axes": "suboptimality=2"})
+    return x
+
+
+# Four instances; fixed r = 1, 5, inf and adaptive (A):
+#   1: r1 2.0, r5 1.0, rinf 4.0, A 0.8  -> oracle 1.0, A/oracle 0.8, A beats r5 (differ 25%)
+#   2: r1 1.0, r5 3.0, rinf 2.0, A 1.5  -> oracle 1.0, 1.5, A beats r5 (2x)
+#   3: r1 t/o, r5 2.0, rinf 2.0, A 2.04 -> oracle 2.0, 1.02, within 5%: not counted
+#   4: r1 t/o, r5 1.0, rinf 3.0, A t/o  -> oracle 1.0, A charged 10: 10x, loses to r5
+ROWS = [row("r1", "1", 1, "solved", 2.0), row("r5", "5", 1, "solved", 1.0), row("rinf", "inf", 1, "solved", 4.0),
+        row("A", "adaptive", 1, "solved", 0.8),
+        row("r1", "1", 2, "solved", 1.0), row("r5", "5", 2, "solved", 3.0), row("rinf", "inf", 2, "solved", 2.0),
+        row("A", "adaptive", 2, "solved", 1.5),
+        row("r1", "1", 3, "timeout", 10), row("r5", "5", 3, "solved", 2.0), row("rinf", "inf", 3, "solved", 2.0),
+        row("A", "adaptive", 3, "solved", 2.04),
+        row("r1", "1", 4, "timeout", 10), row("r5", "5", 4, "solved", 1.0), row("rinf", "inf", 4, "solved", 3.0),
+        row("A", "adaptive", 4, "timeout", 10)]
+
+
+class Oracle(unittest.TestCase):
+    def test_hand_computed(self):
+        c = oracle.compare(ROWS)
+        self.assertEqual(c["n"], 4)
+        self.assertEqual(c["differ"], 3)
+        self.assertAlmostEqual(c["wins"], 2 / 3)
+        self.assertEqual(c["solved"], {"adaptive": 3, "r = 5": 4, "oracle": 4})
+        self.assertAlmostEqual(c["median_oracle"], (1.02 + 1.5) / 2)
+        self.assertAlmostEqual(c["worst_r5"], 10.0)
+        self.assertEqual(c["best_r"], {1.0: 1, 5.0: 3})  # ties go to the smaller r
+
+    def test_no_adaptive_rows(self):
+        self.assertIsNone(oracle.compare([r for r in ROWS if r["r"] != "adaptive"]))
+        self.assertAlmostEqual(oracle.compare(ROWS[:4])["median_oracle"], 0.8)
+        self.assertTrue(math.isnan(oracle.compare(ROWS[:4])["wins"]) is False)
+
+
+if __name__ == "__main__":
+    unittest.main()
