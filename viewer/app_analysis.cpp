@@ -199,6 +199,7 @@ bool App::start_sweep() {
   req.base.time_limit = A.sweep.time_limit;
   req.base.node_limit = -1;
   req.baseline = A.sweep.baseline;
+  req.adaptive = A.sweep.adaptive;
   req.map_name = d.map_name;
   req.scen_name = d.scen_name;
   try {
@@ -332,6 +333,7 @@ void App::draw_analysis(ImVec2) {
             state_.form.agents = run->data->agents();
             state_.form.options = A.sweep.request.base;
             state_.form.options.policy.kind = s.kind, state_.form.options.policy.r = s.r, state_.form.options.policy.w_h = s.w_h;
+            state_.form.options.policy.r_adaptive = s.r_adaptive;
             start_solve();
           }
           break;

@@ -56,8 +56,11 @@ TEST_CASE("sweep: every setting solves once, in order, with its r and w_h", "[sw
   while (job.step()) {
   }
   const auto rows = job.rows();
-  REQUIRE(rows.size() == 1 + 3 * 2);  // the baseline, then r x w_h
+  REQUIRE(rows.size() == 1 + 3 * 2 + 2);  // the baseline, then r x w_h, then adaptive per w_h
   CHECK(rows[0].setting.kind == LowLevelKind::Focal);
+  CHECK(rows[7].setting.label == "r=adaptive w_h=2");
+  CHECK(rows[8].setting.r_adaptive);
+  CHECK(rows[8].setting.w_h == 4);
   CHECK(rows[1].setting.label == "r=inf w_h=2");
   CHECK(rows[6].setting.r == 1);
   CHECK(rows[6].setting.w_h == 4);
@@ -79,7 +82,8 @@ TEST_CASE("sweep: every setting solves once, in order, with its r and w_h", "[sw
   const std::string csv = sweep_csv(job.request(), rows);
   CHECK(csv.rfind("map,scen,agents,", 0) == 0);
   CHECK(csv.find(",ll_per_call,speedup\n") != std::string::npos);
-  CHECK(std::count(csv.begin(), csv.end(), '\n') == 8);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 10);
+  CHECK(csv.find("gen-random-32x32.map,gen-random-32x32.scen,40,eecbs,wf,2,adaptive,4,") != std::string::npos);
   CHECK(csv.find("gen-random-32x32.map,gen-random-32x32.scen,40,eecbs,wf,2,4,2,") != std::string::npos);
   CHECK(speedup(rows, 0) == Approx(1.0));
 }
@@ -118,7 +122,8 @@ TEST_CASE("sweep: from the command line the app sweeps the first run and exports
   h.frame([&] { app.frame(); });  // the first frame starts the sweep (scripted: runs it to the end)
   h.frame([&] { app.frame(); });
   const AppState& s = app.state();
-  REQUIRE(s.analysis.sweep.rows.size() == 4);
+  REQUIRE(s.analysis.sweep.rows.size() == 5);  // EECBS, r = inf, 2, 0, adaptive
+  CHECK(s.analysis.sweep.rows[4].setting.label == "r=adaptive");
   CHECK(s.analysis.show);
   CHECK(s.analysis.tab == Panel::Sweep);
   // the bundled case's claim: r = inf one CT node, r = 0 many (README)

@@ -68,10 +68,13 @@ SweepJob::SweepJob(SweepRequest req) : req_(std::move(req)), start_(std::chrono:
       if (req_.whs.size() > 1) label += " w_h=" + num(wh);
       settings_.push_back({LowLevelKind::WF, r, wh, label});
     }
+  if (req_.adaptive)
+    for (double wh : req_.whs)
+      settings_.push_back({LowLevelKind::WF, std::numeric_limits<double>::infinity(), wh, "r=adaptive" + (req_.whs.size() > 1 ? " w_h=" + num(wh) : std::string()), true});
   if (settings_.empty()) throw UsageError("the sweep has no settings");
   for (const SweepSetting& s : settings_) {
     SolverOptions o = req_.base;
-    o.policy.kind = s.kind, o.policy.r = s.r, o.policy.w_h = s.w_h;
+    o.policy.kind = s.kind, o.policy.r = s.r, o.policy.w_h = s.w_h, o.policy.r_adaptive = s.r_adaptive;
     if (std::string problem = check_options(o); !problem.empty()) throw UsageError(s.label + ": " + problem);
     rows_.push_back(SweepRow{s, false, false, {}, 0});
   }
@@ -85,7 +88,7 @@ bool SweepJob::step() {
     if (next_ >= settings_.size() || cancel_) return false;
     const SweepSetting& s = settings_[next_];
     opt_ = req_.base;
-    opt_.policy.kind = s.kind, opt_.policy.r = s.r, opt_.policy.w_h = s.w_h;
+    opt_.policy.kind = s.kind, opt_.policy.r = s.r, opt_.policy.w_h = s.w_h, opt_.policy.r_adaptive = s.r_adaptive;
     try {
       solver_ = std::make_unique<Solver>(req_.instance, opt_, nullptr);  // no observer: the untraced fast path
       solver_->set_cancel_flag(&cancel_);
@@ -147,7 +150,7 @@ std::string sweep_csv(const SweepRequest& req, const std::vector<SweepRow>& rows
     const SweepRow& r = rows[i];
     if (!r.done) continue;
     SolverOptions o = req.base;
-    o.policy.kind = r.setting.kind, o.policy.r = r.setting.r, o.policy.w_h = r.setting.w_h;
+    o.policy.kind = r.setting.kind, o.policy.r = r.setting.r, o.policy.w_h = r.setting.w_h, o.policy.r_adaptive = r.setting.r_adaptive;
     char extra[64];
     std::snprintf(extra, sizeof extra, ",%.1f,%.3f", r.stats.ll_calls ? static_cast<double>(r.stats.ll_expanded) / static_cast<double>(r.stats.ll_calls) : 0.0,
                   speedup(rows, i));

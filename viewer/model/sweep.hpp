@@ -22,7 +22,8 @@ namespace weecbs::viewer {
 struct SweepSetting {
   LowLevelKind kind = LowLevelKind::WF;
   double r = 0, w_h = 1;
-  std::string label;  // "r=4" / "r=4 w_h=2" / "EECBS"
+  std::string label;  // "r=4" / "r=4 w_h=2" / "EECBS" / "r=adaptive"
+  bool r_adaptive = false;  // --r adaptive: the solver picks r per low-level search
 };
 
 struct SweepRow {
@@ -38,6 +39,7 @@ struct SweepRequest {
   std::vector<double> rs{std::numeric_limits<double>::infinity(), 16, 8, 4, 2};
   std::vector<double> whs{4};
   bool baseline = true;  // a first row with the standard low level (focal, w_h = 1): EECBS
+  bool adaptive = true;  // a last row per w_h with --r adaptive
   std::string map_name, scen_name;  // for the CSV
 };
 

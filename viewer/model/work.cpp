@@ -72,6 +72,20 @@ void build_work(const Run& run, WorkSeries& w) {
     if (e > w.max_pops) w.max_pops = e, w.max_pops_search = s;
   }
   w.root_pops = pops_in_phase[0];
+  w.r_per_call.clear();
+  w.ct_per_call.assign(ns, 0);
+  bool any_r = false;
+  for (int s = 0; s < ns; ++s) {
+    any_r = any_r || !std::isnan(d.searches[s].r);
+    w.ct_per_call[s] = static_cast<float>(std::max(w.search_phase[s] + 1, 0));
+  }
+  if (any_r) {
+    w.r_per_call.assign(ns, 0);
+    for (int s = 0; s < ns; ++s) {
+      const double r = d.searches[s].r;
+      w.r_per_call[s] = std::isnan(r) ? 0.0f : std::isinf(r) ? WorkSeries::kRInf : static_cast<float>(r);
+    }
+  }
 
   // per choice: cumulative pops, cost, f, frontier LB
   w.cum_pops.assign(S, 0);

@@ -83,6 +83,9 @@ SweepActions draw_sweep_view(SweepUi& ui, const SweepJob* job, const Run* run, b
   ImGui::Checkbox("EECBS baseline", &ui.baseline);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("a first row with the standard low level (focal: FOCAL by c, w_h = 1): the paper's r = inf, w_h = - row");
   ImGui::SameLine();
+  ImGui::Checkbox("adaptive", &ui.adaptive);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("a last row with --r adaptive: the solver picks r per low-level search (docs/solver.md)");
+  ImGui::SameLine();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 4);
   ImGui::InputDouble("s limit", &ui.time_limit, 0, 0, "%.0f");
   ui.time_limit = std::clamp(ui.time_limit, 0.1, 3600.0);

@@ -17,6 +17,7 @@ struct SweepUi {
   char rs[160] = "inf,16,8,4,2";
   char whs[64] = "4";
   bool baseline = true;
+  bool adaptive = true;  // an "r=adaptive" row
   double time_limit = 60;
   std::string error;            // a bad list, shown under the inputs
   std::vector<SweepRow> rows;   // the running or last sweep's rows (copied each frame while it runs)

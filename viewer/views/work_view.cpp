@@ -28,7 +28,10 @@ void draw_work_view(Run& run) {
   }
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const float sp = ImGui::GetStyle().ItemSpacing.x;
-  const ImVec2 cell((avail.x - sp) / 2, std::max(80.0f, (avail.y - ImGui::GetStyle().ItemSpacing.y) / 2));
+  // --r adaptive: a third row plots the r of each call beside its pops and the CT expansions so far
+  const bool adaptive = d.params.solver.policy.r_adaptive && !w.r_per_call.empty();
+  const float rows = adaptive ? 3.0f : 2.0f;
+  const ImVec2 cell((avail.x - sp) / 2, std::max(80.0f, (avail.y - (rows - 1) * ImGui::GetStyle().ItemSpacing.y) / rows));
   const int pos = run.valid_node(run.cursor.node) ? run.sequence_pos[run.cursor.node] : -1;
   auto pick_choice = [&](const plot::Result& r) {
     if (!r.clicked || run.sequence.empty()) return;
@@ -84,6 +87,28 @@ void draw_work_view(Run& run) {
     if (st.lb > 0) p.hline(d.params.solver.policy.w_so * static_cast<double>(st.lb), IM_COL32(240, 120, 120, 255), "w_so x final LB");
     if (pos >= 0) p.vline(pos, colors::kSelected);
     pick_choice(p.show(cell));
+  }
+  if (!adaptive) return;
+  {
+    plot::Spec s;
+    s.title = "r of each low-level call (--r adaptive; inf at 64)";
+    s.x_label = "search (order run)";
+    s.y_scale = plot::Scale::Log;
+    plot::Plot p("##r_per_call", s);
+    p.points("r", plot::col(std::span<const float>(w.r_per_call)), IM_COL32(240, 200, 60, 255));
+    if (run.cursor.search >= 0) p.vline(run.cursor.search, colors::kSelected);
+    pick_search(p.show(cell));
+    probe("work_r_plot");
+  }
+  ImGui::SameLine();
+  {
+    plot::Spec s;
+    s.title = "CT expansions before each low-level call";
+    s.x_label = "search (order run)";
+    plot::Plot p("##ct_per_call", s);
+    p.line("CT expansions", plot::col(std::span<const float>(w.ct_per_call)), IM_COL32(170, 120, 255, 255), 2);
+    if (run.cursor.search >= 0) p.vline(run.cursor.search, colors::kSelected);
+    pick_search(p.show(cell));
   }
 }
 
