@@ -120,7 +120,7 @@ TEST_CASE("cli: bad input and usage exit 2 with a message naming the problem", "
       {{"validate", "-m", M, "-a", S, "-k", "2", "--paths", missing_agent}, "no path for agent 1"},
       {{"validate", "-m", M, "-a", S, "-k", "2"}, "validate needs --paths"},
       {{"-m", M, "-a", S, "-k", "3", "--wh", "nan"}, "--wh needs a number, got 'nan'"},
-      {{"-m", M, "-a", S, "-k", "3", "--r", "nan"}, "--r needs a number or 'inf', got 'nan'"},
+      {{"-m", M, "-a", S, "-k", "3", "--r", "nan"}, "--r needs a number, 'inf' or 'adaptive', got 'nan'"},
       {{"-m", M, "-a", S, "-k", "3", "-w", "-1"}, "-w must be >= 1"},
       {{"-m", M, "-a", S, "-k", "3", "--low-level", "wo", "--wh", "0.5", "-w", "2"}, "--wh must be >= 1"},
       {{"-m", M, "-a", S, "-k", "3", "--memory-limit", "0"}, "--memory-limit must be >= 1"},
