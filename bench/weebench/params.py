@@ -38,6 +38,8 @@ CHOICES = {
 
 
 def _number(name, v):
+    if name == "r" and v == "adaptive":  # --r adaptive: the solver picks r per low-level search
+        return v
     if isinstance(v, str) and v.lower() in ("inf", "infinity"):
         return math.inf
     if isinstance(v, bool) or not isinstance(v, (int, float)):

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 from . import params as P, solvers
 
-TABLE_KINDS = ("speedup", "llstats", "success")
+TABLE_KINDS = ("speedup", "llstats", "success", "oracle")
 
 
 @dataclass(frozen=True)

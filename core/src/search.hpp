@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "adaptive_r.hpp"
 #include "constraint_table.hpp"
 #include "ct_node.hpp"
 #include "ct_queues.hpp"
@@ -181,6 +182,8 @@ class Search {
   int search_id_ = 0;
   int inplace_ = -1;  // a bypass node to expand next, in place of its parent (no selection)
   Queue inplace_queue_ = Queue::None;
+  AdaptiveR adaptive_r_;  // --r adaptive: r per planning search (used only when policy.r_adaptive)
+  AdaptiveR::Work adaptive_work_;
 
   double err_cost_sum_ = 0, err_dist_sum_ = 0;  // EECBS online learning of h^
   int64_t err_count_ = 0;

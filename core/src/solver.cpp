@@ -324,9 +324,28 @@ bool Search::plan(int agent, int node_id, bool soft, PathDelta& out) {
     const size_t limit = static_cast<size_t>(opt_.memory_limit_mb) << 20, used = memory_bytes();
     q.max_nodes = used >= limit ? 0 : (limit - used) / 160;
   }
-  if (obs_) obs_->ll_begin(LLBegin{sid, node_id, agent, ct_.size(), &opt_.policy});
+  const Policy* policy = &opt_.policy;
+  Policy chosen;  // --r adaptive: this search's r
+  int arm = -1;
+  if (opt_.policy.r_adaptive) {
+    if (adaptive_work_.mean_dist == 0) {
+      double sum = 0;
+      for (size_t a = 0; a < inst_.starts.size(); ++a) sum += dist_.of(static_cast<int>(a))[inst_.starts[a]];
+      adaptive_work_.mean_dist = inst_.starts.empty() ? 1 : sum / static_cast<double>(inst_.starts.size()) + 1e-9;
+    }
+    adaptive_work_.ll_calls = stats_.ll_calls;
+    adaptive_work_.root_calls = static_cast<int64_t>(inst_.starts.size());
+    adaptive_work_.ct_expanded = stats_.hl_expanded;
+    adaptive_work_.heuristic_nodes = stats_.heuristic_ll_expanded;
+    arm = adaptive_r_.choose(adaptive_work_);
+    chosen = opt_.policy;
+    chosen.r = AdaptiveR::r_of(arm);
+    policy = &chosen;
+  }
+  if (obs_) obs_->ll_begin(LLBegin{sid, node_id, agent, ct_.size(), policy});
   const double t0 = deadline_.elapsed();
-  const LLResult& r = ll_.run(q, opt_.policy, &deadline_, obs_);
+  const LLResult& r = ll_.run(q, *policy, &deadline_, obs_);
+  if (arm >= 0 && r.found) adaptive_r_.observe(arm, r.expanded, r.conflicts, q.h[q.start]);
   stats_.ll_time_s += deadline_.elapsed() - t0;
   ++stats_.ll_calls;
   stats_.ll_expanded += static_cast<int64_t>(r.expanded);

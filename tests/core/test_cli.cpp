@@ -120,7 +120,7 @@ TEST_CASE("cli: bad input and usage exit 2 with a message naming the problem", "
       {{"validate", "-m", M, "-a", S, "-k", "2", "--paths", missing_agent}, "no path for agent 1"},
       {{"validate", "-m", M, "-a", S, "-k", "2"}, "validate needs --paths"},
       {{"-m", M, "-a", S, "-k", "3", "--wh", "nan"}, "--wh needs a number, got 'nan'"},
-      {{"-m", M, "-a", S, "-k", "3", "--r", "nan"}, "--r needs a number or 'inf', got 'nan'"},
+      {{"-m", M, "-a", S, "-k", "3", "--r", "nan"}, "--r needs a number, 'inf' or 'adaptive', got 'nan'"},
       {{"-m", M, "-a", S, "-k", "3", "-w", "-1"}, "-w must be >= 1"},
       {{"-m", M, "-a", S, "-k", "3", "--low-level", "wo", "--wh", "0.5", "-w", "2"}, "--wh must be >= 1"},
       {{"-m", M, "-a", S, "-k", "3", "--memory-limit", "0"}, "--memory-limit must be >= 1"},
@@ -151,9 +151,9 @@ TEST_CASE("cli: trace-info reads a trace and reports what it holds", "[cli][trac
   REQUIRE(cli({"-m", M, "-a", S, "-k", "10", "--quiet", "--trace", t}).code == 0);
   Run r = cli({"trace-info", t});
   REQUIRE(r.code == 0);
-  REQUIRE_THAT(r.out, Contains("version 1.0") && Contains("10 agents") && Contains("result: solved"));
+  REQUIRE_THAT(r.out, Contains("version 1.1") && Contains("10 agents") && Contains("result: solved"));
   std::string text = slurp(t);
-  testing::write_temp("cli-trace-v3.json", text.replace(text.find("\"version\":\"1.0\""), 15, "\"version\":\"3.1\""));
+  testing::write_temp("cli-trace-v3.json", text.replace(text.find("\"version\":\"1.1\""), 15, "\"version\":\"3.1\""));
   Run v = cli({"trace-info", testing::temp_path("cli-trace-v3.json")});
   CHECK(v.code == 2);
   CHECK_THAT(v.err, Contains("cli-trace-v3.json: version: trace format version 3.1 is not supported"));
