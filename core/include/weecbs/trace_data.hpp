@@ -132,7 +132,7 @@ class TraceData {
   void set_node(const TraceNode& n, std::span<const Constraint> cons, std::span<const TraceDelta> ds);
   void mark_expanded(int node, int order, Queue q, const Conflict* split);
   void mark_solution(int node, Queue q);
-  TraceSearch& begin_search(int id, int node, int agent, int num_constraints, double r);
+  TraceSearch& begin_search(int id, int node, int agent, int num_constraints, double r = std::numeric_limits<double>::quiet_NaN());  // r: NaN unless wf
 
   // --- queries the viewer needs ---
   std::span<const int32_t> path_cells(const TracePath& p) const { return {cells.data() + p.begin, p.size}; }
