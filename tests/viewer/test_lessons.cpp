@@ -104,7 +104,7 @@ TEST_CASE("lessons: every step of every lesson applies, its expectations hold, i
       REQUIRE(open_lesson_step(app, static_cast<int>(li), static_cast<int>(si)));
       CHECK_FALSE(L.pending);
       CHECK(app.state().error.empty());
-      CHECK(L.step_error.empty());  // the step's node / search / cells exist and every expectation holds
+      CHECK(L.step_error == "");  // (== shows the text) the step's node / search / cells exist and every expectation holds
       Run* run = app.active_run();
       REQUIRE(run);
       REQUIRE(run->data->finished);
@@ -117,7 +117,7 @@ TEST_CASE("lessons: every step of every lesson applies, its expectations hold, i
       }
       if (!s.expect.empty()) {
         ++expectations;
-        CHECK(check_expectations(s, *run).empty());
+        CHECK(check_expectations(s, *run) == "");
       }
       const LessonQuestion& q = s.question;
       if (q.kind != QuestionKind::None) ++questions;
