@@ -54,7 +54,7 @@ x "$maps/r-loop.scen" --panel sweep --sweep-r inf,8,2 --sweep-csv "$outdir/sweep
   --screenshot "$outdir/sweep.png" --frames 5 > /dev/null
 "$check" "$outdir/sweep.png" 1280 800
 "$check" --differ "$outdir/replay.png" "$outdir/sweep.png" 0.1
-# Header + the EECBS/ECBS baseline + three r values, all solved.
-test "$(wc -l < "$outdir/sweep.csv")" -eq 5 || { echo "sweep CSV rows:"; cat "$outdir/sweep.csv"; exit 1; }
-test "$(grep -c ',solved,' "$outdir/sweep.csv")" -eq 4 || { echo "a sweep setting did not solve"; cat "$outdir/sweep.csv"; exit 1; }
+# Header + the EECBS/ECBS baseline + three r values and r = adaptive, all solved.
+test "$(wc -l < "$outdir/sweep.csv")" -eq 6 || { echo "sweep CSV rows:"; cat "$outdir/sweep.csv"; exit 1; }
+test "$(grep -c ',solved,' "$outdir/sweep.csv")" -eq 5 || { echo "a sweep setting did not solve"; cat "$outdir/sweep.csv"; exit 1; }
 echo "screenshot tests passed"

@@ -130,7 +130,7 @@ TEST_CASE("sweep: from the command line the app sweeps the first run and exports
   CHECK(s.analysis.sweep.rows[1].stats.hl_generated == 1);
   CHECK(s.analysis.sweep.rows[3].stats.hl_generated > 10);
   REQUIRE(th.saved.count("viewer-test.sweep.csv") == 1);
-  CHECK(std::count(th.saved["viewer-test.sweep.csv"].begin(), th.saved["viewer-test.sweep.csv"].end(), '\n') == 5);
+  CHECK(std::count(th.saved["viewer-test.sweep.csv"].begin(), th.saved["viewer-test.sweep.csv"].end(), '\n') == 6);  // the header and the 5 rows
   CHECK(app.state_json().find("\"label\":\"r=0\"") != std::string::npos);
   std::string png;
   h.frame([&] {
