@@ -2,6 +2,7 @@
 // PNG), comparing two runs (alignment, merged CT, linked selection), the plotting layer,
 // and the keys and clicks that move the one cursor (s / j / k, b, a click on a plot).
 #include "app.hpp"
+#include "app_fixtures.hpp"
 #include "fixtures.hpp"
 #include "model/compare.hpp"
 #include "model/sweep.hpp"
@@ -18,25 +19,11 @@ using weecbs::platform::Headless;
 using namespace weecbs;
 using namespace weecbs::viewer;
 
+using fixtures::centre;
+using fixtures::scripted;
+using fixtures::TestHost;
+
 namespace {
-
-struct TestHost {
-  std::map<std::string, std::string> saved;
-  platform::Host host() {
-    platform::Host h;
-    h.save_file = [this](const std::string& n, std::string_view b) {
-      saved[n] = std::string(b);
-      return true;
-    };
-    return h;
-  }
-};
-
-ImVec2 centre(const char* name) {
-  const auto it = probes().find(name);
-  REQUIRE(it != probes().end());
-  return ImVec2((it->second.min.x + it->second.max.x) / 2, (it->second.min.y + it->second.max.y) / 2);
-}
 
 SweepRequest small_sweep() {
   SweepRequest req;

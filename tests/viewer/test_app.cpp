@@ -1,6 +1,7 @@
 // The app driven headlessly: opening (bundled, scen, trace, bad files), the in-app solve on
 // the worker with cancel, clicks and keys moving the one cursor, exports, the state JSON.
 #include "app.hpp"
+#include "app_fixtures.hpp"
 #include "fixtures.hpp"
 #include "model/exports.hpp"
 #include "model/file_names.hpp"
@@ -19,41 +20,11 @@ using weecbs::platform::Headless;
 using namespace weecbs;
 using namespace weecbs::viewer;
 
+using fixtures::centre;
+using fixtures::scripted;
+using fixtures::TestHost;
+
 namespace {
-
-struct TestHost {
-  std::map<std::string, std::string> saved, settings;
-  int textures = 0, screenshots = 0;
-  platform::Host host() {
-    platform::Host h;
-    h.save_file = [this](const std::string& n, std::string_view b) {
-      saved[n] = std::string(b);
-      return true;
-    };
-    h.request_screenshot = [this](const std::string&) { ++screenshots; };
-    h.create_texture = [this](int, int, const uint32_t*) {
-      ++textures;
-      return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(100 + textures));
-    };
-    h.destroy_texture = [this](ImTextureID) { --textures; };
-    h.load_setting = [this](const std::string& k) { return settings[k]; };
-    h.store_setting = [this](const std::string& k, const std::string& v) { settings[k] = v; };
-    return h;
-  }
-};
-
-Options scripted() {
-  Options o;
-  o.frames = 1;  // jobs run to the end at once
-  return o;
-}
-
-ImVec2 centre(const char* probe_name) {
-  const auto& p = probes();
-  const auto it = p.find(probe_name);
-  REQUIRE(it != p.end());
-  return ImVec2((it->second.min.x + it->second.max.x) / 2, (it->second.min.y + it->second.max.y) / 2);
-}
 
 void write(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 

@@ -5,6 +5,7 @@
 #include "app.hpp"
 #include "app_lessons.hpp"
 #include "app_link.hpp"
+#include "app_fixtures.hpp"
 #include "fixtures.hpp"
 #include "model/lesson.hpp"
 #include "options.hpp"
@@ -22,30 +23,12 @@ using weecbs::platform::Headless;
 using namespace weecbs;
 using namespace weecbs::viewer;
 
+using fixtures::centre;
+using fixtures::scripted;
+using fixtures::TestHost;
+
 namespace {
 
-struct SettingsHost {
-  std::map<std::string, std::string> settings;
-  platform::Host host() {
-    platform::Host h;
-    h.load_setting = [this](const std::string& k) { return settings[k]; };
-    h.store_setting = [this](const std::string& k, const std::string& v) { settings[k] = v; };
-    return h;
-  }
-};
-
-Options scripted() {
-  Options o;
-  o.frames = 1;  // jobs run to the end at once
-  return o;
-}
-
-ImVec2 centre(const char* name) {
-  const auto& p = probes();
-  const auto it = p.find(name);
-  REQUIRE(it != p.end());
-  return ImVec2((it->second.min.x + it->second.max.x) / 2, (it->second.min.y + it->second.max.y) / 2);
-}
 
 // ImGui 1.86: a key is io.KeysDown[io.KeyMap[key]] (the SDL backend maps scancodes; here a free slot)
 void press(Headless& h, ImGuiKey key, const std::function<void()>& draw) {
@@ -91,7 +74,7 @@ TEST_CASE("lessons: the course loads: at least 9 lessons of 5 to 15 steps, all p
 }
 
 TEST_CASE("lessons: every step of every lesson applies, its expectations hold, its question's answer is in its run", "[lessons]") {
-  SettingsHost th;
+  TestHost th;
   App app(scripted(), th.host());
   const LessonUi& L = app.state().lessons;
   REQUIRE(L.errors.empty());
@@ -160,7 +143,7 @@ TEST_CASE("lessons: schema errors name the file and the field", "[lessons]") {
 }
 
 TEST_CASE("lessons: an expectation that does not hold is reported", "[lessons]") {
-  SettingsHost th;
+  TestHost th;
   App app(scripted(), th.host());
   REQUIRE(open_lesson_step(app, "cbs-basics", 2));
   Run* run = app.active_run();
@@ -202,7 +185,7 @@ TEST_CASE("lessons: options --lesson, --lesson-step, --list-lessons", "[lessons]
   CHECK(parse_options({"--list-lessons"}).options.list_lessons);
   CHECK_FALSE(parse_options({"--lesson-step", "2"}).ok());
   CHECK_FALSE(parse_options({"--lesson", "x", "--lesson-step", "0"}).ok());
-  SettingsHost th;
+  TestHost th;
   Options o = scripted();
   o.lesson = "cbs-basics";
   o.lesson_step = 5;
@@ -227,7 +210,7 @@ TEST_CASE("lessons: options --lesson, --lesson-step, --list-lessons", "[lessons]
 }
 
 TEST_CASE("lessons: answers, progress kept across a restart, links and commands", "[lessons]") {
-  SettingsHost th;
+  TestHost th;
   {
     App app(scripted(), th.host());
     CHECK(app.state().lessons.show);  // the start screen offers the course
@@ -262,7 +245,7 @@ TEST_CASE("lessons: answers, progress kept across a restart, links and commands"
 }
 
 TEST_CASE("lessons: the panel: Next, a choice, a cell and a node clicked, Page Down", "[lessons]") {
-  SettingsHost th;
+  TestHost th;
   App app(scripted(), th.host());
   Headless h;
   auto draw = [&] { app.frame(); };
