@@ -59,6 +59,7 @@ void finish_step(App& app) {
   r->cursor.agent = -1;
   r->cursor.t = 0;
   mu->marked_cells.clear();
+  mu->marked_agents.clear();
   if (s->search >= 0 && r->valid_node(node)) {
     const auto& searches = d.nodes[node].searches;
     if (s->search < static_cast<int>(searches.size())) select_search(*r, searches[s->search], s->pop);
@@ -69,6 +70,7 @@ void finish_step(App& app) {
     if (n.has_split) {
       r->cursor.t = n.split.t;
       r->cursor.agent = n.split.a1;
+      mu->marked_agents = {n.split.a1, n.split.a2};
       if (n.split.cell1 >= 0) mu->marked_cells.push_back(n.split.cell1);
       if (n.split.cell2 >= 0) mu->marked_cells.push_back(n.split.cell2);
     } else {
@@ -79,6 +81,10 @@ void finish_step(App& app) {
   if (s->agent >= 0) {
     if (s->agent < d.agents()) r->cursor.agent = s->agent;
     else err += "agent " + std::to_string(s->agent) + ": the run has " + std::to_string(d.agents()) + " agents\n";
+  }
+  for (int a : s->agents) {
+    if (a < d.agents()) mu->marked_agents.push_back(a);
+    else err += "agents: agent " + std::to_string(a) + ": the run has " + std::to_string(d.agents()) + " agents\n";
   }
   for (const auto& [row, col] : s->cells) {
     if (d.grid.in_bounds(row, col)) mu->marked_cells.push_back(d.grid.cell(row, col));

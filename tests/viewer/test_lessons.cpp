@@ -139,6 +139,7 @@ TEST_CASE("lessons: schema errors name the file and the field", "[lessons]") {
             .find("steps[0].expect.stats.hl_expandd: not a Stats field") != std::string::npos);
   CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"see [x](step:9)\",\"instance\":\"r-loop\"}"))).find("link 'step:9': no such step") != std::string::npos);
   CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\",\"panel\":\"tree\"}"))).find("steps[0].panel: 'tree' is not one of") != std::string::npos);
+  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\",\"agents\":[0,\"x\"]}"))).find("steps[0].agents: must be an array of agent numbers") != std::string::npos);
   CHECK(parse_error("{\"id\":\"Bad Id\",\"title\":\"T\",\"steps\":[]}").find("lesson.id") != std::string::npos);
 }
 
@@ -242,6 +243,20 @@ TEST_CASE("lessons: answers, progress kept across a restart, links and commands"
   CHECK_FALSE(L.progress.is_seen(first, 3));
   CHECK(L.progress.seen_count(first) == 3);
   CHECK(again.state_json().find("\"progress\":{\"cbs-basics\":\".qv.....v\"}") != std::string::npos);
+}
+
+TEST_CASE("lessons: a step highlights several agents, a split step both agents of its conflict", "[lessons]") {
+  TestHost th;
+  App app(scripted(), th.host());
+  REQUIRE(app_command(app, "lesson open cbs-basics 1"));  // "agents": [0, 1]
+  REQUIRE(app.state().runs.size() >= 1);
+  CHECK(app.state().runs[app.state().active].map.marked_agents == std::vector<int32_t>{0, 1});
+  REQUIRE(app_command(app, "lesson open cbs-basics 2"));  // one agent only: the rings go
+  CHECK(app.state().runs[app.state().active].map.marked_agents.empty());
+  REQUIRE(app_command(app, "lesson open cbs-basics 3"));  // "split": true
+  const TraceNode& root = app.active_run()->data->nodes[0];
+  REQUIRE(root.has_split);
+  CHECK(app.state().runs[app.state().active].map.marked_agents == std::vector<int32_t>{root.split.a1, root.split.a2});
 }
 
 TEST_CASE("lessons: the panel: Next, a choice, a cell and a node clicked, Page Down", "[lessons]") {

@@ -179,7 +179,7 @@ bool parse_expect(Checker& c, const json& e, const std::string& w, LessonExpect&
 
 bool parse_step(Checker& c, const json& s, const std::string& w, LessonStep& out) {
   if (!c.keys(s, w,
-              {"title", "text", "instance", "k", "flags", "node", "time", "search", "pop", "panel", "sweep_r", "sweep_wh", "agent", "cells", "split",
+              {"title", "text", "instance", "k", "flags", "node", "time", "search", "pop", "panel", "sweep_r", "sweep_wh", "agent", "agents", "cells", "split",
                "question", "expect"}))
     return false;
   if (!c.str(s, "title", w, out.title, true) || !c.str(s, "text", w, out.text, true)) return false;
@@ -204,6 +204,14 @@ bool parse_step(Checker& c, const json& s, const std::string& w, LessonStep& out
   if (s.contains("split")) {
     if (!s["split"].is_boolean()) return c.fail(w + ".split", "must be true or false");
     out.split = s["split"].get<bool>();
+  }
+  if (s.contains("agents")) {
+    const json& a = s["agents"];
+    if (!a.is_array()) return c.fail(w + ".agents", "must be an array of agent numbers");
+    for (const json& x : a) {
+      if (!x.is_number_integer() || x.get<int>() < 0) return c.fail(w + ".agents", "must be an array of agent numbers");
+      out.agents.push_back(x.get<int>());
+    }
   }
   if (s.contains("cells")) {
     const json& a = s["cells"];

@@ -59,7 +59,8 @@ struct LessonStep {
   long long pop = -1;    // its pop (-1: the last)
   std::string panel;     // inspector (default), stats, replay, work, sweep, compare, breakpoints
   std::string sweep_r, sweep_wh;  // the r sweep panel's lists (panel sweep)
-  int agent = -1;        // highlighted agent
+  int agent = -1;        // highlighted agent (the cursor's: its path on top, with time ticks)
+  std::vector<int> agents;  // further agents ringed on the map (e.g. the two of a conflict)
   std::vector<std::pair<int, int>> cells;  // highlighted cells (row, col)
   bool split = false;    // highlight the node's split conflict: its time, its first agent, its cells
   LessonQuestion question;

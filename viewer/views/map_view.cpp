@@ -393,6 +393,8 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
     dl->AddCircleFilled(p, rad, agent_color(a, planned ? 255 : 90));
     if (x.cell >= 6) dl->AddCircle(p, rad, IM_COL32(20, 20, 20, 200), 0, 1.0f);
     if (a == hl) dl->AddCircle(p, rad + 2.5f, colors::kSelected, 0, 2.5f);
+    if (std::find(ui.marked_agents.begin(), ui.marked_agents.end(), a) != ui.marked_agents.end())  // a lesson's
+      dl->AddCircle(p, rad + 5.0f, IM_COL32(255, 220, 40, 255), 0, 2.5f);
     if (ui.show_ids && x.cell >= 18) {
       char buf[12];
       std::snprintf(buf, sizeof buf, "%d", a);

@@ -34,6 +34,7 @@ struct MapUi {
   int drawn_agents = 0, drawn_path_points = 0;  // last frame (bench, tests)
   bool drawn_split_rectangle = false;            // last frame: the node's rectangle split outlined
   std::vector<int32_t> marked_cells;  // highlighted by a lesson step
+  std::vector<int32_t> marked_agents;  // ringed by a lesson step
   int clicked_cell = -1;              // the cell clicked this frame (a lesson's question reads and clears it)
 };
 
