@@ -6,6 +6,7 @@
 #include "model/replay.hpp"
 #include "options.hpp"
 #include "views/lessons_view.hpp"
+#include "weecbs/numbers.hpp"
 
 #include <imgui.h>
 
@@ -298,28 +299,19 @@ void lessons_frame(App& app) {
 }
 
 bool is_lesson_link(const std::string& text) {
-  const std::string t = !text.empty() && text[0] == '#' ? text.substr(1) : text;
-  return t.rfind("lesson=", 0) == 0 || t.find("&lesson=") != std::string::npos;
+  for (const auto& f : link_fields(text))
+    if (f.first == "lesson") return true;
+  return false;
 }
 
 bool open_lesson_link(App& app, const std::string& text) {
-  std::string t = !text.empty() && text[0] == '#' ? text.substr(1) : text;
   std::string id;
   int step = 1;
-  size_t pos = 0;
-  while (pos <= t.size()) {
-    size_t amp = t.find('&', pos);
-    if (amp == std::string::npos) amp = t.size();
-    const std::string part = t.substr(pos, amp - pos);
-    pos = amp + 1;
-    const size_t eq = part.find('=');
-    if (eq == std::string::npos) continue;
-    const std::string key = part.substr(0, eq), value = part.substr(eq + 1);
+  for (const auto& [key, value] : link_fields(text)) {
     if (key == "lesson") id = value;
     if (key == "step") {
-      char* end = nullptr;
-      const long v = std::strtol(value.c_str(), &end, 10);
-      if (value.empty() || *end || v < 1 || v > 1000) return app.set_error("link: step must be a step number >= 1, not '" + value + "'"), false;
+      long long v = 0;
+      if (!parse_integer(value, v) || v < 1 || v > 1000) return app.set_error("link: step must be a step number >= 1, not '" + value + "'"), false;
       step = static_cast<int>(v);
     }
   }

@@ -88,20 +88,25 @@ bool is_bundled_run(const AppState& s, const Run& r) {
 
 }  // namespace
 
-bool parse_share_link(const std::string& text, ShareLink& out, std::string& error) {
-  out = ShareLink{};
-  std::string t = text;
-  if (!t.empty() && t[0] == '#') t.erase(0, 1);
-  size_t pos = 0;
-  while (pos <= t.size()) {
-    size_t amp = t.find('&', pos);
-    if (amp == std::string::npos) amp = t.size();
-    const std::string part = t.substr(pos, amp - pos);
+std::vector<std::pair<std::string, std::string>> link_fields(const std::string& text) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const size_t start = !text.empty() && text[0] == '#' ? 1 : 0;
+  size_t pos = start;
+  while (pos <= text.size()) {
+    size_t amp = text.find('&', pos);
+    if (amp == std::string::npos) amp = text.size();
+    const std::string part = text.substr(pos, amp - pos);
     pos = amp + 1;
     if (part.empty()) continue;
     const size_t eq = part.find('=');
-    const std::string key = decode(part.substr(0, eq));
-    const std::string value = eq == std::string::npos ? std::string() : decode(part.substr(eq + 1));
+    out.emplace_back(decode(part.substr(0, eq)), eq == std::string::npos ? std::string() : decode(part.substr(eq + 1)));
+  }
+  return out;
+}
+
+bool parse_share_link(const std::string& text, ShareLink& out, std::string& error) {
+  out = ShareLink{};
+  for (const auto& [key, value] : link_fields(text)) {
     if (key == "instance") {
       out.instance = value;
     } else if (key == "k") {

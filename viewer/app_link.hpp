@@ -18,6 +18,8 @@
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace weecbs::viewer {
 
@@ -30,6 +32,10 @@ struct ShareLink {
   int node = -1;          // -1: not given
   double t = -1;          // < 0: not given
 };
+
+// The fields of a link ("#a=1&b=x+y" or without the '#'), each key and value decoded, in order;
+// empty parts are skipped, a part without '=' has an empty value. Share and lesson links both.
+std::vector<std::pair<std::string, std::string>> link_fields(const std::string& text);
 
 // false with `error` set on a malformed link (bad number, no instance).
 bool parse_share_link(const std::string& text, ShareLink& out, std::string& error);
