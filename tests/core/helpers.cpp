@@ -129,6 +129,16 @@ int64_t brute_force_soc(const Instance& inst, int max_states) {
   return -1;
 }
 
+void require_same_run(const Solver& a, const Solver& b) {
+  REQUIRE(a.stats().status == Status::Solved);
+  REQUIRE(a.stats().cost == b.stats().cost);
+  REQUIRE(a.stats().hl_expanded == b.stats().hl_expanded);
+  REQUIRE(a.stats().hl_generated == b.stats().hl_generated);
+  REQUIRE(a.stats().ll_calls == b.stats().ll_calls);
+  REQUIRE(a.stats().ll_expanded == b.stats().ll_expanded);
+  REQUIRE(to_vectors(a.solution_paths()) == to_vectors(b.solution_paths()));
+}
+
 std::vector<std::vector<int>> to_vectors(const std::vector<PathRef>& paths) {
   std::vector<std::vector<int>> out;
   for (const PathRef& p : paths) out.emplace_back(p.cells, p.cells + p.size);

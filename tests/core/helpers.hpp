@@ -31,6 +31,9 @@ weecbs::SolverOptions options(weecbs::HighLevel hl, weecbs::LowLevelKind ll, dou
                               double time_limit = 30);
 
 std::vector<std::vector<int>> to_vectors(const std::vector<weecbs::PathRef>& paths);
+// Two finished solves of one instance with the same options ran alike: solved, with the same
+// cost, CT and low-level counts and solution paths (the determinism tests).
+void require_same_run(const weecbs::Solver& a, const weecbs::Solver& b);
 // Solves and checks: validator passes, cost bookkeeping, LB <= cost <= w_so * LB.
 weecbs::Stats solve_checked(const weecbs::Instance& inst, const weecbs::SolverOptions& o, bool expect_solved = true);
 

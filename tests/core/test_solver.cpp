@@ -138,11 +138,7 @@ TEST_CASE("determinism: the same seed gives identical runs", "[determinism]") {
     Solver a(inst, o), b(inst, o);
     a.solve();
     b.solve();
-    REQUIRE(a.stats().status == Status::Solved);
-    REQUIRE(a.stats().cost == b.stats().cost);
-    REQUIRE(a.stats().hl_expanded == b.stats().hl_expanded);
-    REQUIRE(a.stats().ll_expanded == b.stats().ll_expanded);
-    REQUIRE(testing::to_vectors(a.solution_paths()) == testing::to_vectors(b.solution_paths()));
+    testing::require_same_run(a, b);
   }
 }
 
