@@ -32,23 +32,32 @@ int main(int argc, char** argv) {
   RectangleKind rect = RectangleKind::RM;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--data" && i + 1 < argc) data = argv[++i];
-    else if (a == "--time-limit" && i + 1 < argc) limit = std::atof(argv[++i]);
-    else if (a == "--filter" && i + 1 < argc) filter = argv[++i];
-    else if (a == "--quick") quick = true;
-    else if (a == "--trace-cost") trace_cost = true;
-    else if (a == "--plain") plain = true;
-    else if (a == "--rectangle" && i + 1 < argc && parse_rectangle(argv[i + 1], rect)) ++i;
+    if (a == "--data" && i + 1 < argc)
+      data = argv[++i];
+    else if (a == "--time-limit" && i + 1 < argc)
+      limit = std::atof(argv[++i]);
+    else if (a == "--filter" && i + 1 < argc)
+      filter = argv[++i];
+    else if (a == "--quick")
+      quick = true;
+    else if (a == "--trace-cost")
+      trace_cost = true;
+    else if (a == "--plain")
+      plain = true;
+    else if (a == "--rectangle" && i + 1 < argc && parse_rectangle(argv[i + 1], rect))
+      ++i;
     else {
-      std::printf("usage: weecbs-core-bench [--data DIR] [--time-limit S] [--quick] [--filter SUBSTR] [--trace-cost] [--plain] [--rectangle sg|rm]\n");
+      std::printf(
+          "usage: weecbs-core-bench [--data DIR] [--time-limit S] [--quick] [--filter SUBSTR] [--trace-cost] [--plain] "
+          "[--rectangle sg|rm]\n");
       return a == "--help" ? 0 : 2;
     }
   }
   const std::vector<Case> cases = {
-      {"random-32-32-20", 1, 150, true}, {"random-32-32-20", 1, 200, true}, {"random-32-32-20", 1, 250, true},
-      {"random-32-32-10", 1, 300, false}, {"empty-32-32", 1, 300, false},   {"empty-48-48", 1, 600, false},
-      {"den312d", 1, 200, true},          {"den312d", 1, 300, true},        {"den312d", 2, 300, false},
-      {"ht_chantry", 1, 600, false},      {"ht_chantry", 2, 600, false},    {"den520d", 1, 600, false},
+      {"random-32-32-20", 1, 150, true},  {"random-32-32-20", 1, 200, true}, {"random-32-32-20", 1, 250, true},
+      {"random-32-32-10", 1, 300, false}, {"empty-32-32", 1, 300, false},    {"empty-48-48", 1, 600, false},
+      {"den312d", 1, 200, true},          {"den312d", 1, 300, true},         {"den312d", 2, 300, false},
+      {"ht_chantry", 1, 600, false},      {"ht_chantry", 2, 600, false},     {"den520d", 1, 600, false},
       {"Paris_1_256", 1, 600, false},
   };
   struct Setting {
@@ -57,11 +66,15 @@ int main(int argc, char** argv) {
     double r, wh;
     bool plain;
   };
-  std::vector<Setting> settings = {{"EECBS", LowLevelKind::Focal, INFINITY, 1, false}, {"W-EECBS r=5 wh=8", LowLevelKind::WF, 5, 8, false}};
+  std::vector<Setting> settings = {{"EECBS", LowLevelKind::Focal, INFINITY, 1, false},
+                                   {"W-EECBS r=5 wh=8", LowLevelKind::WF, 5, 8, false}};
   if (plain) settings.push_back({"EECBS plain", LowLevelKind::Focal, INFINITY, 1, true});
-  std::printf("| map | scen | k | solver | status | runtime s | LL s | CT expanded | CT generated | LL calls | LL expanded | heuristic LL expanded | corridor / rectangle splits | LL exp/s (LL time) | LL exp/s (total) | cost/LB |%s\n",
-              trace_cost ? " traced s | slowdown | pops |" : "");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|%s\n", trace_cost ? "---|---|---|" : "");
+  std::printf(
+      "| map | scen | k | solver | status | runtime s | LL s | CT expanded | CT generated | LL calls | LL expanded | "
+      "heuristic LL expanded | corridor / rectangle splits | LL exp/s (LL time) | LL exp/s (total) | cost/LB |%s\n",
+      trace_cost ? " traced s | slowdown | pops |" : "");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|%s\n",
+              trace_cost ? "---|---|---|" : "");
   double sum_rate = 0;
   int n_rate = 0;
   for (const Case& c : cases) {
@@ -103,10 +116,14 @@ int main(int argc, char** argv) {
       const double rate = x.runtime_s > 0 ? static_cast<double>(x.ll_expanded) / x.runtime_s : 0;
       sum_rate += rate_ll;
       ++n_rate;
-      std::printf("| %s | %d | %d | %s | %s | %.2f | %.2f | %lld | %lld | %lld | %lld | %lld | %lld / %lld | %.2fM | %.2fM | %.3f |", c.map, c.scen, c.k, st.name,
-                  to_string(x.status), x.runtime_s, x.ll_time_s, static_cast<long long>(x.hl_expanded), static_cast<long long>(x.hl_generated),
-                  static_cast<long long>(x.ll_calls), static_cast<long long>(x.ll_expanded), static_cast<long long>(x.heuristic_ll_expanded),
-                  static_cast<long long>(x.corridor_splits), static_cast<long long>(x.rectangle_splits), rate_ll / 1e6, rate / 1e6, x.lb_ratio());
+      std::printf(
+          "| %s | %d | %d | %s | %s | %.2f | %.2f | %lld | %lld | %lld | %lld | %lld | %lld / %lld | %.2fM | %.2fM | "
+          "%.3f |",
+          c.map, c.scen, c.k, st.name, to_string(x.status), x.runtime_s, x.ll_time_s,
+          static_cast<long long>(x.hl_expanded), static_cast<long long>(x.hl_generated),
+          static_cast<long long>(x.ll_calls), static_cast<long long>(x.ll_expanded),
+          static_cast<long long>(x.heuristic_ll_expanded), static_cast<long long>(x.corridor_splits),
+          static_cast<long long>(x.rectangle_splits), rate_ll / 1e6, rate / 1e6, x.lb_ratio());
       if (trace_cost) {
         TraceOptions to;
         to.path = "/tmp/weecbs-bench-trace.json";

@@ -18,9 +18,9 @@ namespace weecbs::viewer {
 
 enum class Panel : int { Replay, Work, Sweep, Compare, Breakpoints };
 inline constexpr int kPanels = 5;
-const char* panel_name(Panel p);                          // "replay", "work", ...
+const char* panel_name(Panel p);  // "replay", "work", ...
 bool parse_panel(const std::string& name, Panel& out);
-std::string panel_names();                                // "replay, work, sweep, compare, breakpoints"
+std::string panel_names();  // "replay, work, sweep, compare, breakpoints"
 
 struct AnalysisState {
   bool show = false;
@@ -32,12 +32,12 @@ struct AnalysisState {
   platform::Worker sweep_worker;  // its own: a sweep and a solve may overlap
   CompareUi compare;
   BreakUi breaks;
-  bool paused_handled = false;  // the paused solve's snapshot is shown
+  bool paused_handled = false;           // the paused solve's snapshot is shown
   std::vector<Breakpoint> solve_breaks;  // the next solve runs until one of these (run_until)
-  uint64_t snapshot_serial = 0;   // Run::serial of the paused solve's snapshot (0: none)
-  std::string sweep_csv_path;     // --sweep-csv: written when the sweep ends
-  bool start_sweep_at_open = false;  // --sweep-r / --sweep-wh: sweep the first run
-  std::optional<int> pending_search;  // --select-search / --pop, applied to the first run
+  uint64_t snapshot_serial = 0;          // Run::serial of the paused solve's snapshot (0: none)
+  std::string sweep_csv_path;            // --sweep-csv: written when the sweep ends
+  bool start_sweep_at_open = false;      // --sweep-r / --sweep-wh: sweep the first run
+  std::optional<int> pending_search;     // --select-search / --pop, applied to the first run
   std::optional<long long> pending_pop;
 
   AnalysisState() = default;

@@ -11,8 +11,8 @@
 
 #include "weecbs/error.hpp"
 #include "weecbs/instance.hpp"
-#include "weecbs/trace.hpp"
 #include "weecbs/numbers.hpp"
+#include "weecbs/trace.hpp"
 
 #include <unistd.h>
 
@@ -40,7 +40,6 @@ std::string temp_trace_path() {
   std::string d = dir && *dir ? dir : "/tmp";
   return d + "/weecbs-viewer-" + std::to_string(getpid()) + "-" + std::to_string(++n) + ".trace.json";
 }
-
 
 std::string run_label(const std::string& stem, const SolverOptions& o) {
   std::string s = stem + "-" + to_string(o.high_level);
@@ -100,9 +99,15 @@ App::~App() {
   worker_.join();
 }
 
-Run* App::active_run() { return state_.active >= 0 && state_.active < static_cast<int>(state_.runs.size()) ? state_.runs[state_.active].run.get() : nullptr; }
+Run* App::active_run() {
+  return state_.active >= 0 && state_.active < static_cast<int>(state_.runs.size())
+             ? state_.runs[state_.active].run.get()
+             : nullptr;
+}
 const Run* App::active_run() const {
-  return state_.active >= 0 && state_.active < static_cast<int>(state_.runs.size()) ? state_.runs[state_.active].run.get() : nullptr;
+  return state_.active >= 0 && state_.active < static_cast<int>(state_.runs.size())
+             ? state_.runs[state_.active].run.get()
+             : nullptr;
 }
 
 void App::activate_run(int index) {
@@ -138,14 +143,13 @@ bool App::open(const std::string& path, int preset) {
   }
   state_.error.clear();
   switch (file_kind(path)) {
-    case FileKind::Trace:
-      remember(path);
-      return start_job(std::make_unique<LoadJob>(path));
+    case FileKind::Trace: remember(path); return start_job(std::make_unique<LoadJob>(path));
     case FileKind::Map:
       try {
         Grid g = load_map(path);  // check it now: errors name file:line:col
         state_.form.map_path = path;
-        state_.status = "map " + base_of(path) + " (" + std::to_string(g.width) + "x" + std::to_string(g.height) + "): now open a .scen for it";
+        state_.status = "map " + base_of(path) + " (" + std::to_string(g.width) + "x" + std::to_string(g.height) +
+                        "): now open a .scen for it";
         state_.show_open = true;
         return true;
       } catch (const std::exception& e) {
@@ -155,7 +159,8 @@ bool App::open(const std::string& path, int preset) {
     case FileKind::Scen: {
       if (!prepare_scen(path)) return false;
       remember(path);
-      if (preset >= 0 && preset < static_cast<int>(state_.form.presets.size())) apply_preset(state_.form.presets[preset]);
+      if (preset >= 0 && preset < static_cast<int>(state_.form.presets.size()))
+        apply_preset(state_.form.presets[preset]);
       // teaching-sized instances and ones with suggested runs solve at once; for other big
       // ones the user picks k first
       if (preset >= 0 || state_.form.rows <= 64 || !state_.form.presets.empty()) return start_solve();
@@ -264,8 +269,7 @@ bool App::start_job(std::unique_ptr<Job> job) {
   state_.status = state_.job->title();
   if (state_.scripted) {
     // scripted runs (--frames, screenshots) show the finished result in their first frame
-    while (state_.job->step()) {
-    }
+    while (state_.job->step()) {}
     finish_job();
     return !state_.runs.empty();
   }
@@ -323,8 +327,11 @@ void App::add_run(std::unique_ptr<Run> run) {
   lr.run = std::move(run);
   Run& r = *lr.run;
   if (state_.pending_node) {
-    if (r.valid_node(static_cast<int>(*state_.pending_node))) select_node(r, static_cast<int>(*state_.pending_node));
-    else fail("--select-node " + std::to_string(*state_.pending_node) + ": the run has nodes 0.." + std::to_string(r.nodes() - 1));
+    if (r.valid_node(static_cast<int>(*state_.pending_node)))
+      select_node(r, static_cast<int>(*state_.pending_node));
+    else
+      fail("--select-node " + std::to_string(*state_.pending_node) + ": the run has nodes 0.." +
+           std::to_string(r.nodes() - 1));
     state_.pending_node.reset();
   }
   if (state_.pending_time) {
@@ -336,10 +343,11 @@ void App::add_run(std::unique_ptr<Run> run) {
   const TraceData& d = *r.data;
   char buf[256];
   if (d.finished && d.result.status == Status::Solved)
-    std::snprintf(buf, sizeof buf, "%s: solved, cost %lld (LB %lld), %d CT nodes", r.label.c_str(), static_cast<long long>(d.result.stats.cost),
-                  static_cast<long long>(d.result.stats.lb), r.nodes());
+    std::snprintf(buf, sizeof buf, "%s: solved, cost %lld (LB %lld), %d CT nodes", r.label.c_str(),
+                  static_cast<long long>(d.result.stats.cost), static_cast<long long>(d.result.stats.lb), r.nodes());
   else
-    std::snprintf(buf, sizeof buf, "%s: %s, %d CT nodes", r.label.c_str(), d.finished ? to_string(d.result.status) : "unfinished trace", r.nodes());
+    std::snprintf(buf, sizeof buf, "%s: %s, %d CT nodes", r.label.c_str(),
+                  d.finished ? to_string(d.result.status) : "unfinished trace", r.nodes());
   state_.status = buf;
   state_.runs.push_back(std::move(lr));
   state_.active = static_cast<int>(state_.runs.size()) - 1;
@@ -387,7 +395,8 @@ bool App::export_paths() {
   Run* r = active_run();
   if (!r || !r->valid_node(r->cursor.node)) return false;
   const bool sol = r->cursor.node == r->data->solution_node;
-  return save(export_name(*r, sol ? ".paths.txt" : ".node" + std::to_string(r->cursor.node) + ".paths.txt"), paths_file_text(*r, r->cursor.node));
+  return save(export_name(*r, sol ? ".paths.txt" : ".node" + std::to_string(r->cursor.node) + ".paths.txt"),
+              paths_file_text(*r, r->cursor.node));
 }
 
 void App::export_screenshot() {

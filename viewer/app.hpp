@@ -36,7 +36,7 @@ struct AppState {
   long long frame = 0;
   std::vector<LoadedRun> runs;
   int active = -1;
-  std::unique_ptr<Job> job;     // at most one at a time
+  std::unique_ptr<Job> job;  // at most one at a time
   bool job_cancelled = false;
   SolveForm form;
   std::string bundled_dir;
@@ -44,7 +44,8 @@ struct AppState {
   RecentFiles recent;
   std::string status;  // last message, shown in the menu bar
   std::string error;   // last error (file:line:col ...), shown until dismissed
-  bool show_open = false, show_inspector = true, show_stats = true, show_map = true, show_tree = true, show_help = false;
+  bool show_open = false, show_inspector = true, show_stats = true, show_map = true, show_tree = true,
+       show_help = false;
   bool relayout = true;
   bool keep_layout = false;  // a saved layout was restored (web): no re-tiling until a resize or Reset layout
   ImVec2 last_display{0, 0};
@@ -74,13 +75,13 @@ class App {
   // Actions (the menus and panels call these; so do the tests).
   bool open(const std::string& path, int preset = -1);  // a trace, a scen (solves small ones) or a map
   bool open_bundled(int index, int preset);
-  bool prepare_scen(const std::string& scen_path);     // the form gets the scen, its map and presets; no solve
-  bool start_solve();                                   // the form's instance and parameters
+  bool prepare_scen(const std::string& scen_path);  // the form gets the scen, its map and presets; no solve
+  bool start_solve();                               // the form's instance and parameters
   void cancel_job();
   void wait_for_job();  // blocks until the job ends and its run is added
   void close_run(int index);
   void apply_preset(const Preset& p);
-  void handle_keys();   // CT and time navigation (reads ImGui's input of this frame)
+  void handle_keys();  // CT and time navigation (reads ImGui's input of this frame)
   bool export_trace();
   bool export_stats();
   bool export_paths();
@@ -91,18 +92,18 @@ class App {
   void cancel_sweep();
   bool export_sweep_csv();
   bool export_sweep_png();
-  bool run_until();    // solve the form's instance until a breakpoint fires (the job pauses)
-  void resume_job();   // a paused solve goes on
+  bool run_until();   // solve the form's instance until a breakpoint fires (the job pauses)
+  void resume_job();  // a paused solve goes on
   bool job_paused() const;
   // Small state changes for app_link.cpp (links, page commands) and the tests.
-  SolveForm& form() { return state_.form; }              // the Open panel's form, as the user edits it
+  SolveForm& form() { return state_.form; }                       // the Open panel's form, as the user edits it
   void set_error(std::string e) { state_.error = std::move(e); }  // shown until dismissed (no stderr line)
-  void activate_run(int index);                          // makes run `index` active, clears the error
+  void activate_run(int index);                                   // makes run `index` active, clears the error
   void set_pending_view(std::optional<long long> node, std::optional<double> t);  // applied to the next run
   void add_breakpoint(const Breakpoint& b);
   // The course (app_lessons.cpp): the Lessons panel's own state and what a step changes.
   LessonUi& lessons() { return state_.lessons; }
-  MapUi* active_map_ui();                  // the active run's map pane (lesson highlights, clicks)
+  MapUi* active_map_ui();                              // the active run's map pane (lesson highlights, clicks)
   void request_relayout() { state_.relayout = true; }  // re-tile the panels next frame
   void set_sweep_lists(const std::string& rs, const std::string& whs);  // the r sweep's r and w_h lists
   void show_step_panes(bool stats, bool keep_analysis);  // Inspector or Stats; analysis panel kept or closed
@@ -126,8 +127,8 @@ class App {
   void poll_analysis();
   void draw_analysis(ImVec2 display);
   void handle_analysis_keys(Run& run);
-  void on_job_paused();   // a breakpoint fired: show the snapshot, keep the job
-  void drop_snapshot();   // the paused snapshot gives way to the finished run
+  void on_job_paused();                              // a breakpoint fired: show the snapshot, keep the job
+  void drop_snapshot();                              // the paused snapshot gives way to the finished run
   void analysis_state_json(std::string& out) const;  // "analysis" for state_json()
 
   platform::Host host_;

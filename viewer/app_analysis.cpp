@@ -22,14 +22,17 @@ namespace weecbs::viewer {
 namespace {
 
 constexpr const char* kPanelNames[kPanels] = {"replay", "work", "sweep", "compare", "breakpoints"};
-constexpr const char* kPanelTitles[kPanels] = {"Low-level replay", "Work balance", "r sweep", "Compare runs", "Breakpoints"};
+constexpr const char* kPanelTitles[kPanels] = {"Low-level replay", "Work balance", "r sweep", "Compare runs",
+                                               "Breakpoints"};
 
 void copy_text(char* dst, size_t n, const std::string& s) { std::snprintf(dst, n, "%s", s.c_str()); }
 
 // A file name from a title: safe characters only, as export_name() does for runs.
 std::string export_name_of(std::string s) {
   for (char& c : s)
-    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.')) c = '_';
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
+          c == '.'))
+      c = '_';
   std::string out;
   for (char c : s)
     if (!(c == '_' && !out.empty() && out.back() == '_')) out += c;
@@ -81,17 +84,23 @@ void App::apply_analysis_options(const Options& o) {
   A.pending_search = o.select_search;
   A.pending_pop = o.pop;
   Panel p = Panel::Replay;
-  if (o.panel && parse_panel(*o.panel, p)) open_panel(p);
-  else if (A.start_sweep_at_open) open_panel(Panel::Sweep);
-  else if (o.select_search || o.pop) open_panel(Panel::Replay);
+  if (o.panel && parse_panel(*o.panel, p))
+    open_panel(p);
+  else if (A.start_sweep_at_open)
+    open_panel(Panel::Sweep);
+  else if (o.select_search || o.pop)
+    open_panel(Panel::Replay);
 }
 
 void App::apply_pending_analysis(Run& r) {
   AnalysisState& A = state_.analysis;
   if (A.pending_search) {
     const int s = *A.pending_search;
-    if (s < static_cast<int>(r.data->searches.size())) select_search(r, s, A.pending_pop.value_or(-1));
-    else fail("--select-search " + std::to_string(s) + ": the run has searches 0.." + std::to_string(static_cast<long long>(r.data->searches.size()) - 1));
+    if (s < static_cast<int>(r.data->searches.size()))
+      select_search(r, s, A.pending_pop.value_or(-1));
+    else
+      fail("--select-search " + std::to_string(s) + ": the run has searches 0.." +
+           std::to_string(static_cast<long long>(r.data->searches.size()) - 1));
   } else if (A.pending_pop && r.valid_node(r.cursor.node) && !r.data->nodes[r.cursor.node].searches.empty()) {
     select_search(r, r.data->nodes[r.cursor.node].searches.front(), *A.pending_pop);
   }
@@ -150,8 +159,7 @@ void App::resume_job() {
   state_.analysis.paused_handled = false;
   state_.status = state_.job->title();
   if (state_.scripted) {
-    while (state_.job->step()) {
-    }
+    while (state_.job->step()) {}
     finish_job();
     return;
   }
@@ -211,12 +219,16 @@ bool App::start_sweep() {
   A.sweep.cancelled = false;
   const SolverOptions& o = A.sweep.request.base;
   A.sweep.title = stem_of(d.scen_name.empty() ? run->label : d.scen_name);
-  A.sweep.title.append(", k = ").append(std::to_string(d.agents())).append(", ").append(to_string(o.high_level)).append(" w_so = ").append(num(o.policy.w_so));
+  A.sweep.title.append(", k = ")
+      .append(std::to_string(d.agents()))
+      .append(", ")
+      .append(to_string(o.high_level))
+      .append(" w_so = ")
+      .append(num(o.policy.w_so));
   A.sweep.title.append(o.target_conflicts ? ", target conflicts counted" : ", target conflicts not counted");
   state_.status = "r sweep: " + A.sweep.title;
   if (state_.scripted) {  // screenshots and --sweep-csv show the finished table
-    while (A.sweep_job->step()) {
-    }
+    while (A.sweep_job->step()) {}
     finish_sweep(A);
     if (!A.sweep_csv_path.empty()) export_sweep_csv();
     return true;
@@ -241,7 +253,8 @@ bool App::export_sweep_csv() {
 bool App::export_sweep_png() {
   AnalysisState& A = state_.analysis;
   if (A.sweep.rows.empty()) return false;
-  const std::string png = render_png(1280, 800, [&](ImDrawList* dl, ImVec2 a, ImVec2 b) { draw_sweep_summary(dl, a, b, A.sweep); });
+  const std::string png =
+      render_png(1280, 800, [&](ImDrawList* dl, ImVec2 a, ImVec2 b) { draw_sweep_summary(dl, a, b, A.sweep); });
   if (png.empty()) {
     fail("could not draw the sweep's PNG");
     return false;
@@ -307,16 +320,22 @@ void App::draw_analysis(ImVec2) {
       const Panel p = static_cast<Panel>(i);
       const ImGuiTabItemFlags flags = A.select_tab && A.tab == p ? ImGuiTabItemFlags_SetSelected : 0;
       if (!ImGui::BeginTabItem(kPanelTitles[i], nullptr, flags)) continue;
-      if (!A.select_tab) A.tab = p;
-      else if (A.tab == p) A.select_tab = false;  // the asked-for tab is showing
+      if (!A.select_tab)
+        A.tab = p;
+      else if (A.tab == p)
+        A.select_tab = false;  // the asked-for tab is showing
       switch (p) {
         case Panel::Replay:
-          if (run) draw_replay_view(*run, A.replay);
-          else ImGui::TextDisabled("open a run");
+          if (run)
+            draw_replay_view(*run, A.replay);
+          else
+            ImGui::TextDisabled("open a run");
           break;
         case Panel::Work:
-          if (run) draw_work_view(*run);
-          else ImGui::TextDisabled("open a run");
+          if (run)
+            draw_work_view(*run);
+          else
+            ImGui::TextDisabled("open a run");
           break;
         case Panel::Sweep: {
           const SweepActions a = draw_sweep_view(A.sweep, A.sweep_job.get(), run, state_.job != nullptr);
@@ -329,7 +348,8 @@ void App::draw_analysis(ImVec2) {
             state_.form.use_run = true;
             state_.form.agents = run->data->agents();
             state_.form.options = A.sweep.request.base;
-            state_.form.options.policy.kind = s.kind, state_.form.options.policy.r = s.r, state_.form.options.policy.w_h = s.w_h;
+            state_.form.options.policy.kind = s.kind, state_.form.options.policy.r = s.r,
+            state_.form.options.policy.w_h = s.w_h;
             state_.form.options.policy.r_adaptive = s.r_adaptive;
             start_solve();
           }

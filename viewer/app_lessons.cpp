@@ -54,8 +54,10 @@ void finish_step(App& app) {
   const TraceData& d = *r->data;
   std::string err;
   const int node = s->node >= 0 ? s->node : (d.solution_node >= 0 ? d.solution_node : 0);
-  if (r->valid_node(node)) select_node(*r, node);
-  else if (r->nodes() > 0 || s->node >= 0) err += "node " + std::to_string(node) + ": the run has nodes 0.." + std::to_string(r->nodes() - 1) + "\n";
+  if (r->valid_node(node))
+    select_node(*r, node);
+  else if (r->nodes() > 0 || s->node >= 0)
+    err += "node " + std::to_string(node) + ": the run has nodes 0.." + std::to_string(r->nodes() - 1) + "\n";
   r->playback.playing = false;
   r->cursor.agent = -1;
   r->cursor.t = 0;
@@ -63,8 +65,11 @@ void finish_step(App& app) {
   mu->marked_agents.clear();
   if (s->search >= 0 && r->valid_node(node)) {
     const auto& searches = d.nodes[node].searches;
-    if (s->search < static_cast<int>(searches.size())) select_search(*r, searches[s->search], s->pop);
-    else err += "search " + std::to_string(s->search) + ": node " + std::to_string(node) + " ran " + std::to_string(searches.size()) + " searches\n";
+    if (s->search < static_cast<int>(searches.size()))
+      select_search(*r, searches[s->search], s->pop);
+    else
+      err += "search " + std::to_string(s->search) + ": node " + std::to_string(node) + " ran " +
+             std::to_string(searches.size()) + " searches\n";
   }
   if (s->split && r->valid_node(node)) {
     const TraceNode& n = d.nodes[node];
@@ -80,16 +85,22 @@ void finish_step(App& app) {
   }
   if (s->time >= 0) r->cursor.t = std::clamp(s->time, 0.0, static_cast<double>(r->node_detail().makespan));
   if (s->agent >= 0) {
-    if (s->agent < d.agents()) r->cursor.agent = s->agent;
-    else err += "agent " + std::to_string(s->agent) + ": the run has " + std::to_string(d.agents()) + " agents\n";
+    if (s->agent < d.agents())
+      r->cursor.agent = s->agent;
+    else
+      err += "agent " + std::to_string(s->agent) + ": the run has " + std::to_string(d.agents()) + " agents\n";
   }
   for (int a : s->agents) {
-    if (a < d.agents()) mu->marked_agents.push_back(a);
-    else err += "agents: agent " + std::to_string(a) + ": the run has " + std::to_string(d.agents()) + " agents\n";
+    if (a < d.agents())
+      mu->marked_agents.push_back(a);
+    else
+      err += "agents: agent " + std::to_string(a) + ": the run has " + std::to_string(d.agents()) + " agents\n";
   }
   for (const auto& [row, col] : s->cells) {
-    if (d.grid.in_bounds(row, col)) mu->marked_cells.push_back(d.grid.cell(row, col));
-    else err += "cell (" + std::to_string(row) + "," + std::to_string(col) + ") is off the map\n";
+    if (d.grid.in_bounds(row, col))
+      mu->marked_cells.push_back(d.grid.cell(row, col));
+    else
+      err += "cell (" + std::to_string(row) + "," + std::to_string(col) + ") is off the map\n";
   }
   // the panel: the Inspector or the Stats under the lesson, or an analysis panel under the map
   Panel p = Panel::Replay;
@@ -117,7 +128,9 @@ void attempt(LessonUi& L, bool right, std::string what) {
 
 void answer_choice(LessonUi& L, int choice) {
   const LessonStep* s = L.current_step();
-  if (!s || s->question.kind != QuestionKind::Choice || choice < 0 || choice >= static_cast<int>(s->question.choices.size())) return;
+  if (!s || s->question.kind != QuestionKind::Choice || choice < 0 ||
+      choice >= static_cast<int>(s->question.choices.size()))
+    return;
   attempt(L, choice == s->question.answer, std::string(1, static_cast<char>('A' + choice)));
 }
 
@@ -140,7 +153,8 @@ void watch_clicks(App& app) {
   if (q.kind == QuestionKind::Cell && mu->clicked_cell >= 0) {
     const Grid& g = r->data->grid;
     const int c = mu->clicked_cell;
-    attempt(L, g.row(c) == q.answer_row && g.col(c) == q.answer_col, "cell (" + std::to_string(g.row(c)) + "," + std::to_string(g.col(c)) + ")");
+    attempt(L, g.row(c) == q.answer_row && g.col(c) == q.answer_col,
+            "cell (" + std::to_string(g.row(c)) + "," + std::to_string(g.col(c)) + ")");
   }
   mu->clicked_cell = -1;
 }
@@ -192,7 +206,8 @@ bool open_lesson_step(App& app, const std::string& id, int step) {
       if (!known.empty()) known += ", ";
       known += l.id;
     }
-    const std::string e = "lesson '" + id + "': no such lesson (" + (known.empty() ? std::string("none loaded from ") + lessons_dir() : known) + ")";
+    const std::string e = "lesson '" + id + "': no such lesson (" +
+                          (known.empty() ? std::string("none loaded from ") + lessons_dir() : known) + ")";
     std::fprintf(stderr, "weecbs-viewer: %s\n", e.c_str());
     app.set_error(e);
     return false;
@@ -206,7 +221,8 @@ bool open_lesson_step(App& app, int lesson, int step) {
   if (lesson < 0 || lesson >= static_cast<int>(L.lessons.size())) return false;
   const Lesson& l = L.lessons[lesson];
   if (step < 0 || step >= static_cast<int>(l.steps.size())) {
-    const std::string e = "lesson '" + l.id + "': step " + std::to_string(step + 1) + ": it has steps 1.." + std::to_string(l.steps.size());
+    const std::string e = "lesson '" + l.id + "': step " + std::to_string(step + 1) + ": it has steps 1.." +
+                          std::to_string(l.steps.size());
     std::fprintf(stderr, "weecbs-viewer: %s\n", e.c_str());
     app.set_error(e);
     return false;
@@ -259,8 +275,10 @@ void lessons_frame(App& app) {
   watch_clicks(app);
   ImGuiIO& io = ImGui::GetIO();
   if (L.current() && !io.WantTextInput) {
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown), false)) go_next(app);
-    else if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageUp), false)) go_back(app);
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageDown), false))
+      go_next(app);
+    else if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_PageUp), false))
+      go_back(app);
   }
   if (!L.show) return;
   const ImVec2 ds = io.DisplaySize;
@@ -282,7 +300,9 @@ void lessons_frame(App& app) {
     ImGui::End();
     if (a.start_course && !L.lessons.empty()) {
       int li = 0;  // the first lesson not finished
-      while (li + 1 < static_cast<int>(L.lessons.size()) && L.progress.seen_count(L.lessons[li]) == static_cast<int>(L.lessons[li].steps.size())) ++li;
+      while (li + 1 < static_cast<int>(L.lessons.size()) &&
+             L.progress.seen_count(L.lessons[li]) == static_cast<int>(L.lessons[li].steps.size()))
+        ++li;
       open_lesson_step(app, li, first_unseen(L, li));
     }
     if (a.open_lesson >= 0) open_lesson_step(app, a.open_lesson, first_unseen(L, a.open_lesson));
@@ -311,12 +331,14 @@ bool open_lesson_link(App& app, const std::string& text) {
     if (key == "lesson") id = value;
     if (key == "step") {
       long long v = 0;
-      if (!parse_integer(value, v) || v < 1 || v > 1000) return app.set_error("link: step must be a step number >= 1, not '" + value + "'"), false;
+      if (!parse_integer(value, v) || v < 1 || v > 1000)
+        return app.set_error("link: step must be a step number >= 1, not '" + value + "'"), false;
       step = static_cast<int>(v);
     }
   }
   const LessonUi& L = app.state().lessons;
-  if (L.current() && L.current()->id == id && L.step == step - 1) return true;  // already there (the page rewrote the hash)
+  if (L.current() && L.current()->id == id && L.step == step - 1)
+    return true;  // already there (the page rewrote the hash)
   return open_lesson_step(app, id, step - 1);
 }
 
@@ -391,7 +413,8 @@ std::string lessons_state_json(const App& app) {
 
 // App's part of the course: what a step may change in the app's state.
 MapUi* App::active_map_ui() {
-  return state_.active >= 0 && state_.active < static_cast<int>(state_.runs.size()) ? &state_.runs[state_.active].map : nullptr;
+  return state_.active >= 0 && state_.active < static_cast<int>(state_.runs.size()) ? &state_.runs[state_.active].map
+                                                                                    : nullptr;
 }
 
 void App::set_sweep_lists(const std::string& rs, const std::string& whs) {

@@ -42,7 +42,8 @@ std::string encode(const std::string& s) {
   static const char* digits = "0123456789ABCDEF";
   std::string out;
   for (unsigned char c : s) {
-    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '.' || c == '_' || c == '~') {
+    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '.' ||
+        c == '_' || c == '~') {
       out += static_cast<char>(c);
     } else if (c == ' ') {
       out += '+';
@@ -70,7 +71,6 @@ bool to_double(const std::string& s, double& out) {
   out = std::strtod(s.c_str(), &end);
   return end == s.c_str() + s.size() && std::isfinite(out) && out >= 0;
 }
-
 
 // The run's flags in one canonical spelling, so links and runs compare as text.
 std::string canonical_flags(const SolverOptions& o) { return flags_text(o); }
@@ -110,7 +110,8 @@ bool parse_share_link(const std::string& text, ShareLink& out, std::string& erro
     if (key == "instance") {
       out.instance = value;
     } else if (key == "k") {
-      if (!to_int(value, out.k) || out.k < 1) return error = "link: k must be a positive integer, not '" + value + "'", false;
+      if (!to_int(value, out.k) || out.k < 1)
+        return error = "link: k must be a positive integer, not '" + value + "'", false;
     } else if (key == "flags") {
       out.flags = value;
     } else if (key == "node") {
@@ -119,7 +120,8 @@ bool parse_share_link(const std::string& text, ShareLink& out, std::string& erro
       if (!to_double(value, out.t)) return error = "link: t must be a time >= 0, not '" + value + "'", false;
     }  // other keys: ignored (forward compatible)
   }
-  if (out.instance.empty()) return error = "link: no instance= (a bundled instance's name, e.g. instance=r-loop)", false;
+  if (out.instance.empty())
+    return error = "link: no instance= (a bundled instance's name, e.g. instance=r-loop)", false;
   return true;
 }
 
@@ -181,7 +183,8 @@ bool open_share_link(App& app, const std::string& text) {
   auto select = [&](Run& r) {
     if (l.node >= 0) {
       if (!r.valid_node(l.node)) {
-        app.set_error("link: node " + std::to_string(l.node) + ": the run has nodes 0.." + std::to_string(r.nodes() - 1));
+        app.set_error("link: node " + std::to_string(l.node) + ": the run has nodes 0.." +
+                      std::to_string(r.nodes() - 1));
         return false;
       }
       select_node(r, l.node);

@@ -27,10 +27,10 @@ class App;
 
 struct ShareLink {
   std::string instance;
-  int k = -1;             // -1: not given
-  std::string flags;      // "" : not given
-  int node = -1;          // -1: not given
-  double t = -1;          // < 0: not given
+  int k = -1;         // -1: not given
+  std::string flags;  // "" : not given
+  int node = -1;      // -1: not given
+  double t = -1;      // < 0: not given
 };
 
 // The fields of a link ("#a=1&b=x+y" or without the '#'), each key and value decoded, in order;

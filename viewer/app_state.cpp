@@ -14,9 +14,12 @@ std::string App::state_json() const {
   o.str("status", state_.status);
   o.str("error", state_.error);
   const Run* run = active_run();
-  if (run && run->cursor.node >= 0) o.num("selected_node", run->cursor.node);
-  else if (state_.pending_node) o.num("selected_node", static_cast<double>(*state_.pending_node));
-  else o.raw("selected_node", "null");
+  if (run && run->cursor.node >= 0)
+    o.num("selected_node", run->cursor.node);
+  else if (state_.pending_node)
+    o.num("selected_node", static_cast<double>(*state_.pending_node));
+  else
+    o.raw("selected_node", "null");
   o.num("time", run ? run->cursor.t : state_.pending_time.value_or(0.0));
   o.raw("solving", state_.job ? "true" : "false");
   if (state_.job) {

@@ -45,17 +45,22 @@ void App::place(int pane, ImVec2 ds) {
   const float mid = std::max(200.0f, (ds.x - left) * 0.5f);
   const float hm = state_.analysis.show ? h * 0.52f : h;  // the analysis panel docks under the map and the tree
   ImVec2 pos, size;
-  if ((pane == kInspector || pane == kStats) && lessons_docked(*this)) pane = kUnderLessons;  // the Lessons panel is on top
+  if ((pane == kInspector || pane == kStats) && lessons_docked(*this))
+    pane = kUnderLessons;  // the Lessons panel is on top
   switch (pane) {
-    case kUnderLessons: pos = ImVec2(0, top + h * lessons_share()), size = ImVec2(left, h * (1 - lessons_share())); break;
+    case kUnderLessons:
+      pos = ImVec2(0, top + h * lessons_share()), size = ImVec2(left, h * (1 - lessons_share()));
+      break;
     case kInspector: pos = ImVec2(0, top), size = ImVec2(left, h * 0.6f); break;
     case kStats: pos = ImVec2(0, top + h * 0.6f), size = ImVec2(left, h * 0.4f); break;
     case kMap: pos = ImVec2(left, top), size = ImVec2(mid, hm); break;
     case kTree: pos = ImVec2(left + mid, top), size = ImVec2(ds.x - left - mid, hm); break;
     case kAnalysis: pos = ImVec2(left, top + hm), size = ImVec2(ds.x - left, h - hm); break;
     case kOpen:
-      if (state_.runs.empty()) pos = ImVec2(0, top), size = ImVec2(left, h);
-      else pos = ImVec2(left + 20, top + 20), size = ImVec2(std::min(480.0f, mid * 1.5f), h * 0.85f);
+      if (state_.runs.empty())
+        pos = ImVec2(0, top), size = ImVec2(left, h);
+      else
+        pos = ImVec2(left + 20, top + 20), size = ImVec2(std::min(480.0f, mid * 1.5f), h * 0.85f);
       break;
     case kHelp: pos = ImVec2(ds.x * 0.3f, ds.y * 0.25f), size = ImVec2(ds.x * 0.4f, 0); break;
   }
@@ -116,7 +121,9 @@ void App::draw_menu() {
     if (ImGui::BeginMenu("Export", run != nullptr)) {
       if (ImGui::MenuItem("Trace JSON", nullptr, false, run && !run->trace_json.empty())) export_trace();
       if (ImGui::MenuItem("Stats CSV")) export_stats();
-      if (ImGui::MenuItem(run && run->cursor.node == run->data->solution_node ? "Paths (solution)" : "Paths of the selected node")) export_paths();
+      if (ImGui::MenuItem(run && run->cursor.node == run->data->solution_node ? "Paths (solution)"
+                                                                              : "Paths of the selected node"))
+        export_paths();
       if (ImGui::MenuItem("Screenshot PNG")) export_screenshot();
       ImGui::EndMenu();
     }
@@ -126,7 +133,8 @@ void App::draw_menu() {
   }
   if (ImGui::BeginMenu("Runs", !state_.runs.empty())) {
     for (size_t i = 0; i < state_.runs.size(); ++i)
-      if (ImGui::MenuItem(state_.runs[i].run->label.c_str(), nullptr, static_cast<int>(i) == state_.active)) state_.active = static_cast<int>(i);
+      if (ImGui::MenuItem(state_.runs[i].run->label.c_str(), nullptr, static_cast<int>(i) == state_.active))
+        state_.active = static_cast<int>(i);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -138,7 +146,8 @@ void App::draw_menu() {
       state_.lessons.show = !state_.lessons.show, state_.lessons.start_screen = false, state_.relayout = true;
     ImGui::Separator();
     for (int i = 0; i < kPanels; ++i) {
-      static const char* const titles[kPanels] = {"Low-level replay", "Work balance", "r sweep", "Compare runs", "Breakpoints"};
+      static const char* const titles[kPanels] = {"Low-level replay", "Work balance", "r sweep", "Compare runs",
+                                                  "Breakpoints"};
       const Panel p = static_cast<Panel>(i);
       if (ImGui::MenuItem(titles[i], nullptr, state_.analysis.show && state_.analysis.tab == p)) open_panel(p);
     }
@@ -152,8 +161,8 @@ void App::draw_menu() {
   if (state_.job) {
     const JobProgress p = state_.job->progress();
     char buf[160];
-    std::snprintf(buf, sizeof buf, "%s: %.1f s, CT %lld nodes, LB %lld", state_.job->title().c_str(), p.elapsed, static_cast<long long>(p.stats.hl_generated),
-                  static_cast<long long>(p.stats.lb));
+    std::snprintf(buf, sizeof buf, "%s: %.1f s, CT %lld nodes, LB %lld", state_.job->title().c_str(), p.elapsed,
+                  static_cast<long long>(p.stats.hl_generated), static_cast<long long>(p.stats.lb));
     msg = buf;
   }
   if (!msg.empty()) {
@@ -243,7 +252,8 @@ void App::draw_windows() {
                                     "or drop files here. Keys: see the Keys menu.";
     const ImVec2 ts = ImGui::CalcTextSize(hint);
     const float left = std::clamp(ds.x * 0.27f, 260.0f, 430.0f);
-    ImGui::GetBackgroundDrawList()->AddText(ImVec2(left + (ds.x - left - ts.x) / 2, (ds.y - ts.y) / 2), IM_COL32(150, 155, 170, 255), hint);
+    ImGui::GetBackgroundDrawList()->AddText(ImVec2(left + (ds.x - left - ts.x) / 2, (ds.y - ts.y) / 2),
+                                            IM_COL32(150, 155, 170, 255), hint);
     return;
   }
   char title[256];

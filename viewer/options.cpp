@@ -36,7 +36,9 @@ std::string usage() {
          "  --print-state     print the app state (JSON) to stdout at exit\n"
          "  --size WxH        window size in pixels (default: 1280x800 with --screenshot or --frames, else\n"
          "                    most of the screen)\n"
-         "  --panel P         open an analysis panel: " + panel_names() + "\n"
+         "  --panel P         open an analysis panel: " +
+         panel_names() +
+         "\n"
          "  --select-search N select low-level search N (and its CT node); --pop P its pop P (default: the last)\n"
          "  --sweep-r LIST    r sweep of the first run, e.g. inf,16,8,4,2 (--sweep-wh LIST: w_h values, default 4;\n"
          "                    --sweep-no-baseline: no EECBS row; --sweep-csv OUT.csv: write the table at the end)\n"
@@ -111,9 +113,11 @@ ParseResult parse_options(const std::vector<std::string>& args) {
       auto v = value();
       std::vector<double> xs;
       std::string err;
-      if (!v || !parse_number_list(*v, flag == "--sweep-r", xs, err)) return fail(flag + ": " + (v ? err : std::string("needs a list")));
+      if (!v || !parse_number_list(*v, flag == "--sweep-r", xs, err))
+        return fail(flag + ": " + (v ? err : std::string("needs a list")));
       for (double x : xs)
-        if (flag == "--sweep-r" ? x < 0 : x < 1) return fail(flag + ": values must be " + (flag == "--sweep-r" ? ">= 0" : ">= 1"));
+        if (flag == "--sweep-r" ? x < 0 : x < 1)
+          return fail(flag + ": values must be " + (flag == "--sweep-r" ? ">= 0" : ">= 1"));
       (flag == "--sweep-r" ? r.options.sweep_r : r.options.sweep_wh) = *v;
     } else if (flag == "--sweep-csv") {
       auto v = value();
@@ -125,8 +129,8 @@ ParseResult parse_options(const std::vector<std::string>& args) {
       auto v = value();
       const size_t x = v ? v->find('x') : std::string::npos;
       long long w = 0, h = 0;
-      if (x == std::string::npos || !parse_integer(v->substr(0, x), w) || !parse_integer(v->substr(x + 1), h) || w < 64 || h < 64 ||
-          w > 16384 || h > 16384)
+      if (x == std::string::npos || !parse_integer(v->substr(0, x), w) || !parse_integer(v->substr(x + 1), h) ||
+          w < 64 || h < 64 || w > 16384 || h > 16384)
         return fail("--size needs WIDTHxHEIGHT in pixels (64..16384), e.g. 1600x1000");
       r.options.width = static_cast<int>(w), r.options.height = static_cast<int>(h);
     } else if (flag == "--select-search") {

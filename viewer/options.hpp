@@ -18,14 +18,14 @@ struct Options {
   std::vector<std::string> solver_flags;
   bool print_state = false;  // print state_json() to stdout at exit (scripted checks)
   // analysis panels (docs/viewer.md)
-  std::optional<std::string> panel;         // --panel replay|work|sweep|compare|breakpoints: open it
-  std::optional<std::string> sweep_r;       // --sweep-r LIST: r sweep of the first run (e.g. inf,16,8,4,2)
-  std::optional<std::string> sweep_wh;      // --sweep-wh LIST: its w_h values (default 4)
-  std::optional<std::string> sweep_csv;     // --sweep-csv OUT.csv: write the sweep's table when it ends
-  bool sweep_no_baseline = false;           // --sweep-no-baseline: no EECBS (focal) first row
-  std::optional<int> select_search;         // --select-search N: low-level search N (selects its CT node)
-  std::optional<long long> pop;             // --pop P: pop P of that search (default: its last)
-  std::optional<int> width, height;        // --size WxH: the window's size (else: scripted 1280x800, else the screen's)
+  std::optional<std::string> panel;      // --panel replay|work|sweep|compare|breakpoints: open it
+  std::optional<std::string> sweep_r;    // --sweep-r LIST: r sweep of the first run (e.g. inf,16,8,4,2)
+  std::optional<std::string> sweep_wh;   // --sweep-wh LIST: its w_h values (default 4)
+  std::optional<std::string> sweep_csv;  // --sweep-csv OUT.csv: write the sweep's table when it ends
+  bool sweep_no_baseline = false;        // --sweep-no-baseline: no EECBS (focal) first row
+  std::optional<int> select_search;      // --select-search N: low-level search N (selects its CT node)
+  std::optional<long long> pop;          // --pop P: pop P of that search (default: its last)
+  std::optional<int> width, height;      // --size WxH: the window's size (else: scripted 1280x800, else the screen's)
   // lessons (docs/lessons.md)
   std::optional<std::string> lesson;  // --lesson ID: open the lesson
   std::optional<int> lesson_step;     // --lesson-step N: at its step N (1-based; default 1)

@@ -8,7 +8,8 @@ namespace weecbs {
 
 std::string usage() {
   return "usage: weecbs --map M.map --scen S.scen --agents K [options]\n"
-         "       weecbs validate --map M.map --scen S.scen --agents K --paths P.txt [--cost C --lb LB --suboptimality W]\n"
+         "       weecbs validate --map M.map --scen S.scen --agents K --paths P.txt [--cost C --lb LB --suboptimality "
+         "W]\n"
          "       weecbs trace-info FILE.json   check a trace file and print what it holds\n"
          "solver:\n" +
          solver_flags_usage(FlagGroup::Instance) + solver_flags_usage(FlagGroup::Solver) +
@@ -27,7 +28,8 @@ CliArgs parse_args(const std::vector<std::string>& argv) {
   size_t i = 0;
   if (!argv.empty() && argv[0] == "trace-info") {
     if (argv.size() == 2 && (argv[1] == "-h" || argv[1] == "--help")) return a.command = Command::Help, a;
-    if (argv.size() != 2 || argv[1].empty()) throw UsageError("trace-info needs exactly one trace file: weecbs trace-info FILE.json");
+    if (argv.size() != 2 || argv[1].empty())
+      throw UsageError("trace-info needs exactly one trace file: weecbs trace-info FILE.json");
     a.command = Command::TraceInfo;
     a.trace_file = argv[1];
     return a;
@@ -55,20 +57,32 @@ CliArgs parse_args(const std::vector<std::string>& argv) {
       return x;
     };
     const SolverFlag* sflag = find_solver_flag(flag);
-    if (flag == "-h" || flag == "--help") a.command = Command::Help;
-    else if (flag == "--version") a.command = Command::Version;
-    else if (flag == "--lb" && a.command == Command::Validate) a.claimed_lb = integer(val());
-    else if (flag == "--cost" && a.command == Command::Validate) a.claimed_cost = integer(val());
-    else if (sflag && sflag->kind == FlagValue::None) no_value(), sflag->set(sf, flag, value);
-    else if (sflag) sflag->set(sf, flag, val());
-    else if (flag == "--stats") a.stats_file = val();
-    else if (flag == "--paths") a.paths_file = val();
-    else if (flag == "--quiet" || flag == "-q") no_value(), a.quiet = true;
-    else if (flag == "--trace") a.trace_file = val();
+    if (flag == "-h" || flag == "--help")
+      a.command = Command::Help;
+    else if (flag == "--version")
+      a.command = Command::Version;
+    else if (flag == "--lb" && a.command == Command::Validate)
+      a.claimed_lb = integer(val());
+    else if (flag == "--cost" && a.command == Command::Validate)
+      a.claimed_cost = integer(val());
+    else if (sflag && sflag->kind == FlagValue::None)
+      no_value(), sflag->set(sf, flag, value);
+    else if (sflag)
+      sflag->set(sf, flag, val());
+    else if (flag == "--stats")
+      a.stats_file = val();
+    else if (flag == "--paths")
+      a.paths_file = val();
+    else if (flag == "--quiet" || flag == "-q")
+      no_value(), a.quiet = true;
+    else if (flag == "--trace")
+      a.trace_file = val();
     else if (flag == "--trace-format") {
       a.trace_format = val();
-      if (a.trace_format != "json" && a.trace_format != "chrome") throw UsageError("--trace-format must be json or chrome, got '" + a.trace_format + "'");
-    } else throw UsageError("unknown option '" + argv[i] + "' (see weecbs --help)");
+      if (a.trace_format != "json" && a.trace_format != "chrome")
+        throw UsageError("--trace-format must be json or chrome, got '" + a.trace_format + "'");
+    } else
+      throw UsageError("unknown option '" + argv[i] + "' (see weecbs --help)");
   }
   a.map = sf.map, a.scen = sf.scen, a.agents = sf.agents;
   a.solver = sf.options;

@@ -29,8 +29,12 @@ static void check_writable(const std::string& path, const char* what) {
   if (fs::is_directory(path, ec)) throw InputError(path, 0, 0, std::string("is a folder, not a ") + what + " file");
   fs::path dir = fs::path(path).parent_path();
   if (dir.empty()) dir = ".";
-  if (!fs::is_directory(dir, ec)) throw InputError(path, 0, 0, std::string("cannot write the ") + what + " file: folder " + dir.string() + " does not exist");
-  if (::access(dir.c_str(), W_OK) != 0) throw InputError(path, 0, 0, std::string("cannot write the ") + what + " file: folder " + dir.string() + " is not writable");
+  if (!fs::is_directory(dir, ec))
+    throw InputError(path, 0, 0,
+                     std::string("cannot write the ") + what + " file: folder " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw InputError(path, 0, 0,
+                     std::string("cannot write the ") + what + " file: folder " + dir.string() + " is not writable");
 }
 
 int run_solve(const CliArgs& a, std::ostream& out, std::ostream& err) {
@@ -50,14 +54,18 @@ int run_solve(const CliArgs& a, std::ostream& out, std::ostream& err) {
   Solver solver(inst, a.solver, trace.get());
   if (trace) trace->begin(solver);
   if (!a.quiet) {
-    solver.set_progress([&err](const Solver& s) {
-      const Stats& st = s.stats();
-      char buf[256];
-      std::snprintf(buf, sizeof buf, "[%6.1fs] CT expanded %lld generated %lld  LB %lld  LL calls %lld expanded %lld\n", s.elapsed(),
-                    static_cast<long long>(st.hl_expanded), static_cast<long long>(st.hl_generated), static_cast<long long>(st.lb),
-                    static_cast<long long>(st.ll_calls), static_cast<long long>(st.ll_expanded));
-      err << buf << std::flush;
-    }, 1.0);
+    solver.set_progress(
+        [&err](const Solver& s) {
+          const Stats& st = s.stats();
+          char buf[256];
+          std::snprintf(buf, sizeof buf,
+                        "[%6.1fs] CT expanded %lld generated %lld  LB %lld  LL calls %lld expanded %lld\n", s.elapsed(),
+                        static_cast<long long>(st.hl_expanded), static_cast<long long>(st.hl_generated),
+                        static_cast<long long>(st.lb), static_cast<long long>(st.ll_calls),
+                        static_cast<long long>(st.ll_expanded));
+          err << buf << std::flush;
+        },
+        1.0);
   }
   const Status st = solver.solve();
   if (trace) trace->end(solver);
@@ -74,7 +82,8 @@ int run_solve(const CliArgs& a, std::ostream& out, std::ostream& err) {
 int run_validate(const CliArgs& a, std::ostream& out, std::ostream&) {
   Instance inst = load_instance(a.map, a.scen, a.agents);
   std::error_code ec;
-  if (std::filesystem::is_directory(a.paths_file, ec)) throw InputError(a.paths_file, 0, 0, "is a folder, not a paths file");
+  if (std::filesystem::is_directory(a.paths_file, ec))
+    throw InputError(a.paths_file, 0, 0, "is a folder, not a paths file");
   std::ifstream in(a.paths_file, std::ios::binary);
   if (!in) throw InputError(a.paths_file, 0, 0, "cannot open paths file");
   auto paths = read_paths(in, a.paths_file, inst.grid, inst.agents());
@@ -99,15 +108,20 @@ int run_trace_info(const CliArgs& a, std::ostream& out) {
   const Stats& s = d.result.stats;
   int64_t expanded = 0;
   for (const TraceNode& n : d.nodes) expanded += n.expansion >= 0;
-  out << "trace " << a.trace_file << ": version " << d.format_version << (d.solver_version.empty() ? "" : ", " + d.solver_version) << "\n"
-      << "instance: map " << d.map_name << " (" << d.grid.width << "x" << d.grid.height << "), scen " << d.scen_name << ", " << d.agents() << " agents\n"
-      << "params: " << to_string(o.high_level) << " " << to_string(o.policy.kind) << " w_so=" << o.policy.w_so << " w_h=" << o.policy.w_h
-      << " r=" << o.policy.r << " heuristic=" << d.params.heuristic << "\n"
-      << "recorded: " << d.nodes.size() << " CT nodes (" << expanded << " expanded), " << d.searches.size() << " searches, " << d.pops.size() << " pops\n"
-      << "result: " << to_string(s.status) << " cost=" << s.cost << " lb=" << s.lb << " runtime=" << s.runtime_s << "s\n";
+  out << "trace " << a.trace_file << ": version " << d.format_version
+      << (d.solver_version.empty() ? "" : ", " + d.solver_version) << "\n"
+      << "instance: map " << d.map_name << " (" << d.grid.width << "x" << d.grid.height << "), scen " << d.scen_name
+      << ", " << d.agents() << " agents\n"
+      << "params: " << to_string(o.high_level) << " " << to_string(o.policy.kind) << " w_so=" << o.policy.w_so
+      << " w_h=" << o.policy.w_h << " r=" << o.policy.r << " heuristic=" << d.params.heuristic << "\n"
+      << "recorded: " << d.nodes.size() << " CT nodes (" << expanded << " expanded), " << d.searches.size()
+      << " searches, " << d.pops.size() << " pops\n"
+      << "result: " << to_string(s.status) << " cost=" << s.cost << " lb=" << s.lb << " runtime=" << s.runtime_s
+      << "s\n";
   if (d.truncation.any())
-    out << "truncated: pops_dropped=" << d.truncation.pops_dropped << " searches_dropped=" << d.truncation.searches_dropped
-        << " nodes_dropped=" << d.truncation.nodes_dropped << " events_dropped=" << d.truncation.events_dropped << "\n";
+    out << "truncated: pops_dropped=" << d.truncation.pops_dropped
+        << " searches_dropped=" << d.truncation.searches_dropped << " nodes_dropped=" << d.truncation.nodes_dropped
+        << " events_dropped=" << d.truncation.events_dropped << "\n";
   return 0;
 }
 

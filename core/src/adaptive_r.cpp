@@ -13,7 +13,9 @@ double AdaptiveR::cost(const Sums& s) const {
 int AdaptiveR::choose(const Work& w) {
   const int64_t ct_calls = w.ll_calls - w.root_calls;
   k_ = w.ct_expanded > 0 && ct_calls > 0 ? static_cast<double>(ct_calls) / static_cast<double>(w.ct_expanded) : 2.0;
-  h_ = w.ct_expanded > 0 ? static_cast<double>(w.heuristic_nodes) / static_cast<double>(w.ct_expanded) / (w.mean_dist + 1) : 0.0;
+  h_ = w.ct_expanded > 0
+           ? static_cast<double>(w.heuristic_nodes) / static_cast<double>(w.ct_expanded) / (w.mean_dist + 1)
+           : 0.0;
 
   if (probe_arm_ >= 0 && probe_.n >= kSamples) {  // judge the neighbour against the concurrent calls
     if (cur_.n > 0 && cost(probe_) < (1 - kMargin) * cost(cur_)) {

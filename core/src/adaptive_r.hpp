@@ -56,8 +56,8 @@ class AdaptiveR {
     int n = 0;
   };
   double cost(const Sums& s) const;
-  Sums cur_;      // the current arm's calls since the last judgement
-  Sums probe_;    // the neighbour's samples
+  Sums cur_;    // the current arm's calls since the last judgement
+  Sums probe_;  // the neighbour's samples
   int probe_arm_ = -1;
   int best_ = kStartArm;
   int moves_ = 0;

@@ -62,8 +62,7 @@ Branches split_conflict(const Conflict& c) {
       s.branch[1] = {Constraint::length_min(c.a1, c.cell1, c.t)};
       break;
     case ConflictType::Corridor:
-    case ConflictType::Rectangle:
-      break;  // produced (with their own splits) by symmetry reasoning
+    case ConflictType::Rectangle: break;  // produced (with their own splits) by symmetry reasoning
   }
   return s;
 }
@@ -80,7 +79,8 @@ int count_pairs(const std::vector<Conflict>& conflicts) {
 }
 
 std::string describe(const Conflict& c) {
-  std::string s = std::string(to_string(c.card)) + " " + to_string(c.type) + " a" + std::to_string(c.a1) + "-a" + std::to_string(c.a2) + " cell " + std::to_string(c.cell1);
+  std::string s = std::string(to_string(c.card)) + " " + to_string(c.type) + " a" + std::to_string(c.a1) + "-a" +
+                  std::to_string(c.a2) + " cell " + std::to_string(c.cell1);
   if (c.type == ConflictType::Edge) s += "->" + std::to_string(c.cell2);
   return s + " t=" + std::to_string(c.t);
 }

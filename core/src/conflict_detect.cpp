@@ -12,9 +12,12 @@ void detect_conflicts(const PathTable& table, int a, PathRef p, bool tr, std::ve
     c.a2 = b;
     switch (kind) {
       case RawConflict::Vertex:
-        if (tr && t == cost_a) c.type = ConflictType::Target;  // a arrives here for good
-        else if (tr && t == table.path(b).cost()) c.type = ConflictType::Target, c.a1 = b, c.a2 = a;
-        else c.type = ConflictType::Vertex;
+        if (tr && t == cost_a)
+          c.type = ConflictType::Target;  // a arrives here for good
+        else if (tr && t == table.path(b).cost())
+          c.type = ConflictType::Target, c.a1 = b, c.a2 = a;
+        else
+          c.type = ConflictType::Vertex;
         break;
       case RawConflict::Edge:
         c.type = ConflictType::Edge;

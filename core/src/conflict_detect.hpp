@@ -4,11 +4,12 @@
 // the trace model so the viewer shows exactly the conflicts the solver saw.
 #include <vector>
 
-#include "weecbs/conflict.hpp"
 #include "path_table.hpp"
+#include "weecbs/conflict.hpp"
 
 namespace weecbs {
 
-void detect_conflicts(const PathTable& table, int agent, PathRef path, bool target_reasoning, std::vector<Conflict>& out);
+void detect_conflicts(const PathTable& table, int agent, PathRef path, bool target_reasoning,
+                      std::vector<Conflict>& out);
 
 }  // namespace weecbs

@@ -36,8 +36,8 @@ class ConstraintTable {
 
   // Earliest time from which the agent may stay at `goal` forever (kInfTime if never).
   int holding_time(int goal) const;
-  int length_min() const { return length_min_; }  // path length must be >= this
-  int length_max() const { return length_max_; }  // path length must be <= this
+  int length_min() const { return length_min_; }     // path length must be >= this
+  int length_max() const { return length_max_; }     // path length must be <= this
   int max_finite_time() const { return max_time_; }  // latest finite constrained timestep (-1 if none)
   int size() const { return count_; }
 

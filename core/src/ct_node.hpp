@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "weecbs/conflict.hpp"
-#include "weecbs/node_status.hpp"
 #include "weecbs/constraint.hpp"
+#include "weecbs/node_status.hpp"
 #include "weecbs/observer.hpp"
 #include "weecbs/path.hpp"
 
@@ -25,9 +25,9 @@ struct CTNode {
   std::vector<Constraint> constraints;  // added by the branch into this node
   std::vector<PathDelta> deltas;        // replanned agents (root: all agents)
   std::vector<Conflict> conflicts;      // all conflicts of the node's paths (released after expansion)
-  int64_t cost = 0;  // sum of costs
-  int64_t lb = 0;    // LB: the sum of the agents' lower bounds (the trace's "lb")
-  int32_t h = 0;     // admissible high-level heuristic
+  int64_t cost = 0;                     // sum of costs
+  int64_t lb = 0;                       // LB: the sum of the agents' lower bounds (the trace's "lb")
+  int32_t h = 0;                        // admissible high-level heuristic
   bool h_computed = false;
   double h_hat = 0;  // EECBS's online estimate of the remaining cost
   int32_t d = 0;     // number of conflicting agent pairs
@@ -39,7 +39,7 @@ struct CTNode {
   int32_t expansion = -1;  // expansion order (-1: never expanded)
   Conflict split;          // conflict chosen to split on (valid when expansion >= 0 and !is_solution)
   std::vector<int32_t> children;
-  uint32_t version = 0;    // bumps when the node is re-queued (lazy queues)
+  uint32_t version = 0;  // bumps when the node is re-queued (lazy queues)
   bool in_focal = false;
 
   double f() const { return static_cast<double>(lb + h); }

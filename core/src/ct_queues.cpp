@@ -42,9 +42,7 @@ void CTQueues::push(std::deque<CTNode>& nodes, int id) {
   const double d = n.d, f = n.f(), fh = n.f_hat(), cost = static_cast<double>(n.cost);
   switch (hl_) {
     case HighLevel::CBS:
-    case HighLevel::PP:
-      heap_push(open_, Entry{f, d, cost, n.id, n.version});
-      break;
+    case HighLevel::PP: heap_push(open_, Entry{f, d, cost, n.id, n.version}); break;
     case HighLevel::ECBS:
       heap_push(cleanup_, Entry{f, d, cost, n.id, n.version});
       heap_push(rest_, Entry{cost, d, f, n.id, n.version});
@@ -95,14 +93,16 @@ int CTQueues::select(std::deque<CTNode>& nodes, Queue& from, double& lb) {
     if (s) continue;
     CTNode& n = nodes[e.node];
     n.in_focal = true;
-    heap_push(focal_, Entry{n.d * 1.0, hl_ == HighLevel::EECBS ? n.f_hat() : n.f(), static_cast<double>(n.cost), n.id, n.version});
+    heap_push(focal_, Entry{n.d * 1.0, hl_ == HighLevel::EECBS ? n.f_hat() : n.f(), static_cast<double>(n.cost), n.id,
+                            n.version});
   }
   clean(nodes, focal_, Which::Focal);
   if (hl_ == HighLevel::ECBS) {
     if (!focal_.empty()) return take(focal_, Queue::Focal);
     return take(cleanup_, Queue::Cleanup);  // unreachable in theory: the CLEANUP top has cost <= w * LB
   }
-  if (!focal_.empty() && static_cast<double>(nodes[focal_.front().node].cost) <= cost_bound) return take(focal_, Queue::Focal);
+  if (!focal_.empty() && static_cast<double>(nodes[focal_.front().node].cost) <= cost_bound)
+    return take(focal_, Queue::Focal);
   if (static_cast<double>(nodes[open_.front().node].cost) <= cost_bound) return take(open_, Queue::Open);
   return take(cleanup_, Queue::Cleanup);
 }

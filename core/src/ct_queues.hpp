@@ -14,12 +14,17 @@ namespace weecbs {
 
 class CTQueues {
  public:
-  void reset(HighLevel hl, double w) { hl_ = uses_eecbs(hl) ? HighLevel::EECBS : hl, w_ = w, cleanup_.clear(), open_.clear(), focal_.clear(), rest_.clear(); }
+  void reset(HighLevel hl, double w) {
+    hl_ = uses_eecbs(hl) ? HighLevel::EECBS : hl, w_ = w, cleanup_.clear(), open_.clear(), focal_.clear(),
+    rest_.clear();
+  }
   void push(std::deque<CTNode>& nodes, int id);
   // Picks the next node to expand (-1 when empty). `lb` receives the current global LB.
   int select(std::deque<CTNode>& nodes, Queue& from, double& lb);
   double lower_bound(std::deque<CTNode>& nodes);  // min f over CLEANUP (or OPEN for CBS)
-  size_t bytes() const { return (cleanup_.capacity() + open_.capacity() + focal_.capacity() + rest_.capacity()) * sizeof(Entry); }
+  size_t bytes() const {
+    return (cleanup_.capacity() + open_.capacity() + focal_.capacity() + rest_.capacity()) * sizeof(Entry);
+  }
 
   struct Entry {
     double k1, k2, k3;

@@ -16,7 +16,8 @@ namespace weecbs {
 inline double clock_seconds(SolverClock c) {
   if (c == SolverClock::Cpu) {
     timespec ts{};
-    if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) == 0) return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+    if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) == 0)
+      return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
   }
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -29,7 +30,9 @@ class Deadline {
   void set_clock(SolverClock c) { clock_ = c, start_ = clock_seconds(c); }
   void set_limit(double seconds) { end_ = seconds <= 0 || seconds > 1e9 ? kNever : start_ + seconds; }
   void restart() { start_ = clock_seconds(clock_); }
-  bool expired() const { return (cancel_ && cancel_->load(std::memory_order_relaxed)) || clock_seconds(clock_) >= end_; }
+  bool expired() const {
+    return (cancel_ && cancel_->load(std::memory_order_relaxed)) || clock_seconds(clock_) >= end_;
+  }
   double elapsed() const { return clock_seconds(clock_) - start_; }
   void set_cancel_flag(const std::atomic<bool>* flag) { cancel_ = flag; }
   bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }

@@ -4,8 +4,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "weecbs/error.hpp"
 #include "text_lines.hpp"
+#include "weecbs/error.hpp"
 
 namespace weecbs {
 
@@ -49,7 +49,9 @@ Grid parse_map(std::istream& in, const std::string& filename) {
   std::string line;
   // Header: "type X", "height H", "width W" in any order, then "map".
   while (true) {
-    if (!lines.next(line)) throw InputError(filename, lines.number(), 0, "unexpected end of file in the map header (expected 'type', 'height', 'width', 'map')");
+    if (!lines.next(line))
+      throw InputError(filename, lines.number(), 0,
+                       "unexpected end of file in the map header (expected 'type', 'height', 'width', 'map')");
     if (line.empty()) continue;
     std::istringstream ss(line);
     std::string key;
@@ -65,31 +67,49 @@ Grid parse_map(std::istream& in, const std::string& filename) {
       long long v = 0;
       std::string rest;
       if (!(ss >> v) || (ss >> rest)) throw InputError(filename, lines.number(), 1, "'" + key + "' needs one integer");
-      if (v <= 0 || v > 8192) throw InputError(filename, lines.number(), 1, "'" + key + "' must be between 1 and 8192, got " + std::to_string(v));
+      if (v <= 0 || v > 8192)
+        throw InputError(filename, lines.number(), 1,
+                         "'" + key + "' must be between 1 and 8192, got " + std::to_string(v));
       (key == "height" ? height : width) = static_cast<int>(v);
       continue;
     }
-    throw InputError(filename, lines.number(), 1, "unexpected header line '" + TextLines::shorten(line) + "' (expected 'type', 'height', 'width' or 'map')");
+    throw InputError(
+        filename, lines.number(), 1,
+        "unexpected header line '" + TextLines::shorten(line) + "' (expected 'type', 'height', 'width' or 'map')");
   }
   if (!saw_type) throw InputError(filename, lines.number(), 0, "map header has no 'type' line");
   if (height < 0) throw InputError(filename, lines.number(), 0, "map header has no 'height' line");
   if (width < 0) throw InputError(filename, lines.number(), 0, "map header has no 'width' line");
-  if (static_cast<long long>(width) * height > (1LL << 24)) throw InputError(filename, lines.number(), 0, "map is too large (more than 16M cells)");
+  if (static_cast<long long>(width) * height > (1LL << 24))
+    throw InputError(filename, lines.number(), 0, "map is too large (more than 16M cells)");
   g.width = width;
   g.height = height;
   g.free.assign(static_cast<size_t>(width) * height, 0);
   for (int r = 0; r < height; ++r) {
-    if (!lines.next(line)) throw InputError(filename, lines.number() + 1, 0, "map has " + std::to_string(r) + " rows, header says height " + std::to_string(height));
-    if (static_cast<int>(line.size()) < width) throw InputError(filename, lines.number(), static_cast<int>(line.size()) + 1, "row " + std::to_string(r) + " has " + std::to_string(line.size()) + " cells, header says width " + std::to_string(width));
-    if (static_cast<int>(line.size()) > width) throw InputError(filename, lines.number(), width + 1, "row " + std::to_string(r) + " is longer than width " + std::to_string(width));
+    if (!lines.next(line))
+      throw InputError(filename, lines.number() + 1, 0,
+                       "map has " + std::to_string(r) + " rows, header says height " + std::to_string(height));
+    if (static_cast<int>(line.size()) < width)
+      throw InputError(filename, lines.number(), static_cast<int>(line.size()) + 1,
+                       "row " + std::to_string(r) + " has " + std::to_string(line.size()) +
+                           " cells, header says width " + std::to_string(width));
+    if (static_cast<int>(line.size()) > width)
+      throw InputError(filename, lines.number(), width + 1,
+                       "row " + std::to_string(r) + " is longer than width " + std::to_string(width));
     for (int c = 0; c < width; ++c) {
       char ch = line[c];
-      if (is_free_char(ch)) g.free[g.cell(r, c)] = 1;
-      else if (!is_blocked_char(ch)) throw InputError(filename, lines.number(), c + 1, std::string("unknown map character ") + TextLines::describe(ch) + " (free: . G S, blocked: @ O T W)");
+      if (is_free_char(ch))
+        g.free[g.cell(r, c)] = 1;
+      else if (!is_blocked_char(ch))
+        throw InputError(
+            filename, lines.number(), c + 1,
+            std::string("unknown map character ") + TextLines::describe(ch) + " (free: . G S, blocked: @ O T W)");
     }
   }
   while (lines.next(line)) {
-    if (!line.empty()) throw InputError(filename, lines.number(), 1, "extra content after the last map row (height is " + std::to_string(height) + ")");
+    if (!line.empty())
+      throw InputError(filename, lines.number(), 1,
+                       "extra content after the last map row (height is " + std::to_string(height) + ")");
   }
   g.finalize();
   return g;

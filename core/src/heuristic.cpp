@@ -34,7 +34,8 @@ void GridBfs::run(int source, uint16_t* out) {
     }
   }
   for (int r = 0; r < height_; ++r)
-    std::memcpy(out + static_cast<size_t>(r) * width_, dist_.data() + static_cast<size_t>(r + 1) * pw_ + 1, sizeof(uint16_t) * width_);
+    std::memcpy(out + static_cast<size_t>(r) * width_, dist_.data() + static_cast<size_t>(r + 1) * pw_ + 1,
+                sizeof(uint16_t) * width_);
 }
 
 bool compute_distances(const Grid& g, const std::vector<int>& goals, DistanceTables& out, const Deadline* deadline) {

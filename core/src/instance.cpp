@@ -5,8 +5,8 @@
 #include <fstream>
 #include <unordered_map>
 
-#include "weecbs/error.hpp"
 #include "text_lines.hpp"
+#include "weecbs/error.hpp"
 
 namespace weecbs {
 namespace {
@@ -66,13 +66,15 @@ std::vector<ScenRow> parse_scen(std::istream& in, const std::string& file, const
   {
     std::string v = line;
     while (!v.empty() && (v.back() == ' ' || v.back() == '\t')) v.pop_back();
-    if (v.rfind("version", 0) != 0) throw InputError(file, 1, 1, "scen file must start with 'version 1', got '" + TextLines::shorten(line) + "'");
+    if (v.rfind("version", 0) != 0)
+      throw InputError(file, 1, 1, "scen file must start with 'version 1', got '" + TextLines::shorten(line) + "'");
     size_t at = 7;  // after "version"
     while (at < v.size() && (v[at] == ' ' || v[at] == '\t')) ++at;
     const std::string number = v.substr(at);
     if (at == 7 || (number != "1" && number != "1.0"))
       throw InputError(file, 1, static_cast<int>(at) + 1,
-                       "unsupported scen version '" + TextLines::shorten(number) + "' (MovingAI scens are 'version 1' or 'version 1.0')");
+                       "unsupported scen version '" + TextLines::shorten(number) +
+                           "' (MovingAI scens are 'version 1' or 'version 1.0')");
   }
   std::vector<ScenRow> rows;
   std::vector<int> cols;
@@ -80,11 +82,15 @@ std::vector<ScenRow> parse_scen(std::istream& in, const std::string& file, const
     if (line.empty()) continue;
     auto f = split_tabs(line, cols);
     int ln = lines.number();
-    if (f.size() != 9) throw InputError(file, ln, 1, "expected 9 tab-separated fields, got " + std::to_string(f.size()));
+    if (f.size() != 9)
+      throw InputError(file, ln, 1, "expected 9 tab-separated fields, got " + std::to_string(f.size()));
     int w = parse_int(f[2], file, ln, cols[2], "map width");
     int h = parse_int(f[3], file, ln, cols[3], "map height");
     if (w != grid.width || h != grid.height)
-      throw InputError(file, ln, cols[2], "scen says the map is " + std::to_string(w) + "x" + std::to_string(h) + " (width x height) but " + grid.name + " is " + std::to_string(grid.width) + "x" + std::to_string(grid.height));
+      throw InputError(file, ln, cols[2],
+                       "scen says the map is " + std::to_string(w) + "x" + std::to_string(h) +
+                           " (width x height) but " + grid.name + " is " + std::to_string(grid.width) + "x" +
+                           std::to_string(grid.height));
     ScenRow r;
     r.start_col = parse_int(f[4], file, ln, cols[4], "start x");
     r.start_row = parse_int(f[5], file, ln, cols[5], "start y");
@@ -99,14 +105,20 @@ std::vector<ScenRow> parse_scen(std::istream& in, const std::string& file, const
 Instance make_instance(Grid grid, const std::vector<ScenRow>& rows, int k, const std::string& scen_path) {
   if (k <= 0) throw InputError(scen_path, 0, 0, "the number of agents must be at least 1, got " + std::to_string(k));
   if (k > static_cast<int>(rows.size()))
-    throw InputError(scen_path, 0, 0, "asked for " + std::to_string(k) + " agents but the scen file has only " + std::to_string(rows.size()) + " rows");
+    throw InputError(scen_path, 0, 0,
+                     "asked for " + std::to_string(k) + " agents but the scen file has only " +
+                         std::to_string(rows.size()) + " rows");
   Instance inst;
   for (int i = 0; i < k; ++i) {
     const ScenRow& r = rows[i];
     if (!grid.in_bounds(r.start_row, r.start_col))
-      throw InputError(scen_path, r.line, 0, "agent " + std::to_string(i) + ": start (x " + std::to_string(r.start_col) + ", y " + std::to_string(r.start_row) + ") is outside the map");
+      throw InputError(scen_path, r.line, 0,
+                       "agent " + std::to_string(i) + ": start (x " + std::to_string(r.start_col) + ", y " +
+                           std::to_string(r.start_row) + ") is outside the map");
     if (!grid.in_bounds(r.goal_row, r.goal_col))
-      throw InputError(scen_path, r.line, 0, "agent " + std::to_string(i) + ": goal (x " + std::to_string(r.goal_col) + ", y " + std::to_string(r.goal_row) + ") is outside the map");
+      throw InputError(scen_path, r.line, 0,
+                       "agent " + std::to_string(i) + ": goal (x " + std::to_string(r.goal_col) + ", y " +
+                           std::to_string(r.goal_row) + ") is outside the map");
     inst.starts.push_back(grid.cell(r.start_row, r.start_col));
     inst.goals.push_back(grid.cell(r.goal_row, r.goal_col));
     inst.scen_lines.push_back(r.line);
@@ -127,19 +139,33 @@ void check_instance(const Instance& inst) {
   std::unordered_map<int, int> start_of, goal_of;
   for (int i = 0; i < inst.agents(); ++i) {
     int s = inst.starts[i], t = inst.goals[i];
-    if (s < 0 || s >= g.cells()) throw InputError(file, line_of(i), 0, "agent " + std::to_string(i) + ": start is outside the map");
-    if (t < 0 || t >= g.cells()) throw InputError(file, line_of(i), 0, "agent " + std::to_string(i) + ": goal is outside the map");
-    if (!g.free[s]) throw InputError(file, line_of(i), 0, "agent " + std::to_string(i) + ": start " + where(g, s) + " is a blocked cell");
-    if (!g.free[t]) throw InputError(file, line_of(i), 0, "agent " + std::to_string(i) + ": goal " + where(g, t) + " is a blocked cell");
+    if (s < 0 || s >= g.cells())
+      throw InputError(file, line_of(i), 0, "agent " + std::to_string(i) + ": start is outside the map");
+    if (t < 0 || t >= g.cells())
+      throw InputError(file, line_of(i), 0, "agent " + std::to_string(i) + ": goal is outside the map");
+    if (!g.free[s])
+      throw InputError(file, line_of(i), 0,
+                       "agent " + std::to_string(i) + ": start " + where(g, s) + " is a blocked cell");
+    if (!g.free[t])
+      throw InputError(file, line_of(i), 0,
+                       "agent " + std::to_string(i) + ": goal " + where(g, t) + " is a blocked cell");
     auto [it, fresh] = start_of.emplace(s, i);
-    if (!fresh) throw InputError(file, line_of(i), 0, "agents " + std::to_string(it->second) + " and " + std::to_string(i) + " have the same start " + where(g, s));
+    if (!fresh)
+      throw InputError(
+          file, line_of(i), 0,
+          "agents " + std::to_string(it->second) + " and " + std::to_string(i) + " have the same start " + where(g, s));
     auto [jt, fresh2] = goal_of.emplace(t, i);
-    if (!fresh2) throw InputError(file, line_of(i), 0, "agents " + std::to_string(jt->second) + " and " + std::to_string(i) + " have the same goal " + where(g, t));
+    if (!fresh2)
+      throw InputError(
+          file, line_of(i), 0,
+          "agents " + std::to_string(jt->second) + " and " + std::to_string(i) + " have the same goal " + where(g, t));
   }
   auto comp = components(g);
   for (int i = 0; i < inst.agents(); ++i)
     if (comp[inst.starts[i]] != comp[inst.goals[i]])
-      throw InputError(file, line_of(i), 0, "agent " + std::to_string(i) + ": goal " + where(g, inst.goals[i]) + " is unreachable from start " + where(g, inst.starts[i]));
+      throw InputError(file, line_of(i), 0,
+                       "agent " + std::to_string(i) + ": goal " + where(g, inst.goals[i]) +
+                           " is unreachable from start " + where(g, inst.starts[i]));
 }
 
 Instance load_instance(const std::string& map_path, const std::string& scen_path, int k) {

@@ -54,7 +54,9 @@ struct FocalKeys {  // FOCAL by c, ties f, h
   static constexpr bool kWO = false;
   double w_f;
   double f_open(int g, int h) const { return g + h; }
-  void key(int g, int h, int c, double, uint32_t tie, LowLevelSearch::FocalEntry& e) const { pack(e, c, static_cast<uint32_t>(g + h), h, tie); }
+  void key(int g, int h, int c, double, uint32_t tie, LowLevelSearch::FocalEntry& e) const {
+    pack(e, c, static_cast<uint32_t>(g + h), h, tie);
+  }
   double f_focal(int, int, int c) const { return c; }
   double lb(double f_best, int) const { return f_best; }
 };
@@ -75,7 +77,9 @@ struct WOKeys {  // OPEN by g + w_h * h; FOCAL by c, ties f_open, h
   double w_f, w_h;
   bool improved;
   double f_open(int g, int h) const { return g + w_h * h; }
-  void key(int, int h, int c, double f, uint32_t tie, LowLevelSearch::FocalEntry& e) const { pack(e, c * kLex + f, 0, h, tie); }
+  void key(int, int h, int c, double f, uint32_t tie, LowLevelSearch::FocalEntry& e) const {
+    pack(e, c * kLex + f, 0, h, tie);
+  }
   double f_focal(int, int, int c) const { return c; }
   double lb(double f_best, int g_min) const { return improved ? (f_best + (w_h - 1) * g_min) / w_h : f_best / w_h; }
 };
@@ -106,17 +110,20 @@ std::string check_policy(const Policy& p) {
   if (!(p.w_so >= 1.0) || std::isinf(p.w_so)) return "suboptimality w_so must be a finite number >= 1";
   if (!(p.w_h >= 1.0) || std::isinf(p.w_h)) return "w_h must be a finite number >= 1";
   if (std::isnan(p.r) || p.r < 0) return "r must be >= 0 (or inf)";
-  if (p.r_adaptive && p.kind != LowLevelKind::WF) return std::string("--r adaptive needs the wf low level, got ") + to_string(p.kind);
+  if (p.r_adaptive && p.kind != LowLevelKind::WF)
+    return std::string("--r adaptive needs the wf low level, got ") + to_string(p.kind);
   if (p.kind == LowLevelKind::WO && p.w_h > p.w_so + 1e-12)
-    return "wo needs 1 <= w_h <= w_so (its focal bound is w_so / w_h), got w_h " + std::to_string(p.w_h) + " > w_so " + std::to_string(p.w_so);
+    return "wo needs 1 <= w_h <= w_so (its focal bound is w_so / w_h), got w_h " + std::to_string(p.w_h) + " > w_so " +
+           std::to_string(p.w_so);
   return {};
 }
 
 void LowLevelSearch::reset(const Grid& g) { grid_ = &g; }
 
 size_t LowLevelSearch::bytes() const {
-  size_t b = nodes_.capacity() * sizeof(Node) + open_.capacity() * sizeof(OpenEntry) + rest_.capacity() * sizeof(OpenEntry) +
-             focal_.capacity() * sizeof(FocalEntry) + (hash_.capacity() + hash_live_.capacity()) * sizeof(Slot) +
+  size_t b = nodes_.capacity() * sizeof(Node) + open_.capacity() * sizeof(OpenEntry) +
+             rest_.capacity() * sizeof(OpenEntry) + focal_.capacity() * sizeof(FocalEntry) +
+             (hash_.capacity() + hash_live_.capacity()) * sizeof(Slot) +
              (g_count_.capacity() + f_count_.capacity()) * 4;
   for (const auto& v : buckets_) b += v.capacity() * sizeof(Waiting) + sizeof(v);
   return b;
@@ -225,9 +232,9 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
   }
 
   uint32_t open_count = 0, focal_count = 0;
-  double bound = 0;   // FOCAL admits f_open <= bound
-  int drained = -1;   // integer f: buckets up to here have moved into FOCAL
-  int f_min = 0;      // integer f: smallest f with OPEN nodes
+  double bound = 0;  // FOCAL admits f_open <= bound
+  int drained = -1;  // integer f: buckets up to here have moved into FOCAL
+  int f_min = 0;     // integer f: smallest f with OPEN nodes
   int g_min = 0;
 
   auto push_focal = [&](int ni) {

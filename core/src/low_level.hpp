@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "constraint_table.hpp"
+#include "path_table.hpp"
 #include "weecbs/grid.hpp"
 #include "weecbs/observer.hpp"
-#include "path_table.hpp"
 #include "weecbs/policy.hpp"
 
 namespace weecbs {
@@ -25,23 +25,23 @@ struct LLQuery {
   int agent = 0;
   int start = 0;
   int goal = 0;
-  const uint16_t* h = nullptr;               // BFS distances to goal
+  const uint16_t* h = nullptr;  // BFS distances to goal
   const ConstraintTable* constraints = nullptr;
-  const PathTable* others = nullptr;         // paths to avoid softly (nullptr: none); must not hold `agent`
-  bool target_conflicts = false;             // count other agents passing the goal after arrival
-  uint64_t seed = 0;                         // tie-breaking
-  size_t max_nodes = SIZE_MAX;               // memory guard
-  bool reach_only = false;                   // stop at the first arrival at goal (no need to stay)
+  const PathTable* others = nullptr;  // paths to avoid softly (nullptr: none); must not hold `agent`
+  bool target_conflicts = false;      // count other agents passing the goal after arrival
+  uint64_t seed = 0;                  // tie-breaking
+  size_t max_nodes = SIZE_MAX;        // memory guard
+  bool reach_only = false;            // stop at the first arrival at goal (no need to stay)
 };
 
 struct LLResult {
   bool found = false;
-  bool aborted = false;   // deadline, cancel or max_nodes
+  bool aborted = false;  // deadline, cancel or max_nodes
   bool out_of_memory = false;
-  int lb = 0;             // integer lower bound on the agent's optimal cost under its constraints
-  int conflicts = 0;      // c of the returned path
-  uint64_t expanded = 0;  // pops
-  uint64_t generated = 0; // nodes inserted into OPEN (new or improved)
+  int lb = 0;                     // integer lower bound on the agent's optimal cost under its constraints
+  int conflicts = 0;              // c of the returned path
+  uint64_t expanded = 0;          // pops
+  uint64_t generated = 0;         // nodes inserted into OPEN (new or improved)
   std::span<const int32_t> path;  // valid until the next run()
 };
 
@@ -90,15 +90,15 @@ class LowLevelSearch {
   };
   std::vector<std::vector<Waiting>> buckets_;
   int buckets_used_ = 0;
-  std::vector<int32_t> g_count_;   // OPEN nodes per g (g_min for the improved LB)
+  std::vector<int32_t> g_count_;  // OPEN nodes per g (g_min for the improved LB)
   struct Slot {
     uint64_t key;
     int32_t node;
     uint32_t stamp;
   };
-  std::vector<Slot> hash_;          // open addressing; slots of older searches have older stamps
-  std::vector<Slot> hash_live_;     // scratch for rehashing
-  size_t hash_size_ = 0;            // active power-of-two size (small searches stay in cache)
+  std::vector<Slot> hash_;       // open addressing; slots of older searches have older stamps
+  std::vector<Slot> hash_live_;  // scratch for rehashing
+  size_t hash_size_ = 0;         // active power-of-two size (small searches stay in cache)
   uint32_t stamp_ = 0;
   size_t hash_used_ = 0;
   size_t last_nodes_ = 0;  // nodes of the previous successful search (sizes the next table)

@@ -16,7 +16,8 @@ uint32_t MddBuilder::next_stamp() {
   return stamp_;
 }
 
-bool MddBuilder::build(int start, int goal, int L, const uint16_t* h, const ConstraintTable& ct, std::vector<int32_t>& singletons) {
+bool MddBuilder::build(int start, int goal, int L, const uint16_t* h, const ConstraintTable& ct,
+                       std::vector<int32_t>& singletons) {
   const Grid& G = *grid_;
   singletons.assign(static_cast<size_t>(L) + 1, -1);
   if (static_cast<int>(levels_.size()) < L + 1) levels_.resize(static_cast<size_t>(L) + 1);

@@ -14,7 +14,8 @@ class MddBuilder {
  public:
   void reset(const Grid& g);
   // Fills `singletons` (size L + 1). Returns false when no path of cost L exists.
-  bool build(int start, int goal, int L, const uint16_t* h, const ConstraintTable& ct, std::vector<int32_t>& singletons);
+  bool build(int start, int goal, int L, const uint16_t* h, const ConstraintTable& ct,
+             std::vector<int32_t>& singletons);
 
  private:
   const Grid* grid_ = nullptr;

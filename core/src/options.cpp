@@ -102,11 +102,13 @@ SolverOptions effective_options(const SolverOptions& o) {
 
 std::string check_options(const SolverOptions& o) {
   Policy p = o.policy;
-  if (o.high_level == HighLevel::CBS) p.w_so = 1.0;  // the solver runs CBS with w_so = 1
+  if (o.high_level == HighLevel::CBS) p.w_so = 1.0;              // the solver runs CBS with w_so = 1
   if (o.high_level == HighLevel::PP) p.kind = LowLevelKind::WF;  // PP uses w_h only
   if (o.high_level == HighLevel::CBSPP) p = effective_options(o).policy;
   std::string problem = check_policy(p);
-  if (!problem.empty()) return o.high_level == HighLevel::CBS && p.kind == LowLevelKind::WO ? problem + " (cbs runs with w_so = 1)" : problem;
+  if (!problem.empty())
+    return o.high_level == HighLevel::CBS && p.kind == LowLevelKind::WO ? problem + " (cbs runs with w_so = 1)"
+                                                                        : problem;
   if (!(o.time_limit > 0)) return "time limit must be a positive number of seconds";
   return {};
 }

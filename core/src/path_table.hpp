@@ -13,10 +13,10 @@ namespace weecbs {
 
 // How a conflict found by PathTable::for_each_conflict looks from the new path's side.
 enum class RawConflict : uint8_t {
-  Vertex,      // both explicitly at `cell` at time t
-  Edge,        // new agent moves cell -> cell2 arriving at t, other moves cell2 -> cell
-  OtherParked, // new agent at `cell` at t, which is the other's goal, and the other arrived before t
-  SelfParked,  // the other agent is at the new agent's goal `cell` at t, after the new agent arrived
+  Vertex,       // both explicitly at `cell` at time t
+  Edge,         // new agent moves cell -> cell2 arriving at t, other moves cell2 -> cell
+  OtherParked,  // new agent at `cell` at t, which is the other's goal, and the other arrived before t
+  SelfParked,   // the other agent is at the new agent's goal `cell` at t, after the new agent arrived
 };
 
 class PathTable {
@@ -90,7 +90,8 @@ void PathTable::for_each_conflict(int a, PathRef p, F&& f) const {
       const int from = p.cells[t - 1];
       if (from != cell && ((mask_[from] >> (t & 63)) & 1))
         for (const Occ& o : occ_[from])
-          if (o.t == t && o.agent != a && paths_[o.agent].cells[t - 1] == cell) f(o.agent, RawConflict::Edge, from, cell, t);
+          if (o.t == t && o.agent != a && paths_[o.agent].cells[t - 1] == cell)
+            f(o.agent, RawConflict::Edge, from, cell, t);
     }
   }
   const int goal = p.cells[n - 1];

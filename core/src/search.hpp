@@ -46,7 +46,9 @@ class Search {
   bool done() const { return stats_.status != Status::Running; }
 
   void set_cancel_flag(const std::atomic<bool>* flag) { deadline_.set_cancel_flag(flag); }
-  void set_progress(std::function<void(const Solver&)> cb, double interval_s) { progress_ = std::move(cb), progress_interval_ = interval_s; }
+  void set_progress(std::function<void(const Solver&)> cb, double interval_s) {
+    progress_ = std::move(cb), progress_interval_ = interval_s;
+  }
 
   const Instance& instance() const { return inst_; }
   const SolverOptions& options() const { return opt_; }
@@ -100,13 +102,13 @@ class Search {
   // The bypass node of `id` with child `child`'s paths if the child qualifies, else -1.
   int try_bypass(int id, int child);
   void learn(const CTNode& n, const std::vector<int>& children);
-  bool compute_h(CTNode& n);                  // false: the node has no solution
+  bool compute_h(CTNode& n);                     // false: the node has no solution
   int pair_lower_bound(int a, int b, int node);  // -1: the pair has no joint solution
   bool corridor_split(int node, const Conflict& c, Conflict& out, Branches& split);
   struct XY {  // mirrored grid coordinates in rectangle reasoning
     int x, y;
   };
-  struct Rect {  // a rectangle found for a vertex conflict
+  struct Rect {             // a rectangle found for a vertex conflict
     int t_in[2], t_out[2];  // per agent (0: a1, 1: a2): when its stretch is at R's entry and exit corners
   };
   // The rectangle for vertex conflict c (out: the rectangle conflict, split: its barrier
@@ -155,17 +157,18 @@ class Search {
   struct PairHash {
     size_t operator()(const PairKey& k) const {
       uint64_t x = (static_cast<uint64_t>(k.a) << 32 | static_cast<uint32_t>(k.b)) * 0x9e3779b97f4a7c15ULL;
-      return static_cast<size_t>(x ^ ((static_cast<uint64_t>(k.ka) << 32 | static_cast<uint32_t>(k.kb)) * 0xc2b2ae3d27d4eb4fULL));
+      return static_cast<size_t>(
+          x ^ ((static_cast<uint64_t>(k.ka) << 32 | static_cast<uint32_t>(k.kb)) * 0xc2b2ae3d27d4eb4fULL));
     }
   };
   std::unordered_map<PairKey, int, PairHash> pair_cache_;  // joint lower bounds of agent pairs
-  PathTable pair_table_;                                    // the other agent's path in a two-agent CBS
+  PathTable pair_table_;                                   // the other agent's path in a two-agent CBS
   std::vector<int32_t> corridor_cells_;
   std::vector<uint32_t> corridor_mark_;
   uint32_t corridor_stamp_ = 0;
   std::vector<uint16_t> reach_h_;  // BFS distances to a corridor endpoint
   struct RectCand {
-    int h;  // which of the conflict's agents crosses horizontally
+    int h;            // which of the conflict's agents crosses horizontally
     int entry, exit;  // indices into rect_entries_ / rect_exits_ of that h
     XY lo, hi;
     int64_t area;
@@ -177,7 +180,7 @@ class Search {
   std::vector<RectCorner> rect_entries_, rect_exits_;
   Branches rect_scratch_;  // classification only needs to know whether a rectangle exists
   std::vector<RectCand> rect_cands_;
-  StartDistances start_dist_;  // earliest arrivals that prove a rectangle sound
+  StartDistances start_dist_;            // earliest arrivals that prove a rectangle sound
   std::unique_ptr<GridBfs> bfs_, bfs2_;  // two for the threaded preprocessing
   int search_id_ = 0;
   int inplace_ = -1;  // a bypass node to expand next, in place of its parent (no selection)

@@ -10,7 +10,8 @@
 
 namespace weecbs {
 
-Search::Search(const Instance& inst, const SolverOptions& opt, Observer* obs) : inst_(inst), opt_(effective_options(opt)), obs_(obs) {
+Search::Search(const Instance& inst, const SolverOptions& opt, Observer* obs)
+    : inst_(inst), opt_(effective_options(opt)), obs_(obs) {
   deadline_.set_clock(opt_.clock);
 #ifdef WEECBS_NO_HOOKS
   obs_ = nullptr;
@@ -19,8 +20,7 @@ Search::Search(const Instance& inst, const SolverOptions& opt, Observer* obs) : 
 
 Status Search::solve() {
   begin();
-  while (step()) {
-  }
+  while (step()) {}
   return stats_.status;
 }
 
@@ -97,7 +97,8 @@ void Search::progress_tick() {
 
 size_t Search::memory_bytes() const {
   size_t b = dist_.data.bytes() + store_.bytes() + table_.bytes() + ll_.bytes() + queues_.bytes();
-  b += nodes_.size() * sizeof(CTNode) + undo_.capacity() * sizeof(Undo) + mdd_cache_bytes_ + node_heap_bytes_ + start_dist_.bytes();
+  b += nodes_.size() * sizeof(CTNode) + undo_.capacity() * sizeof(Undo) + mdd_cache_bytes_ + node_heap_bytes_ +
+       start_dist_.bytes();
   b += pair_cache_.size() * 48 + pair_cache_.bucket_count() * sizeof(void*);
   return b;
 }
@@ -143,7 +144,8 @@ void Search::step_preprocess() {
     // One BFS per goal; natively two threads share a batch (the tables are disjoint).
     const size_t batch = std::min<size_t>(k - preprocess_next_, 16);
     auto run = [this](GridBfs* bfs, size_t from, size_t to) {
-      for (size_t a = from; a < to; ++a) bfs->run(inst_.goals[a], dist_.data.data() + a * static_cast<size_t>(dist_.cells));
+      for (size_t a = from; a < to; ++a)
+        bfs->run(inst_.goals[a], dist_.data.data() + a * static_cast<size_t>(dist_.cells));
     };
     const size_t end = preprocess_next_ + batch;
 #ifdef __EMSCRIPTEN__
@@ -365,7 +367,9 @@ bool Search::plan(int agent, int node_id, bool soft, PathDelta& out) {
   return true;
 }
 
-void Search::detect(int a, PathRef p, std::vector<Conflict>& out) const { detect_conflicts(table_, a, p, opt_.target_reasoning, out); }
+void Search::detect(int a, PathRef p, std::vector<Conflict>& out) const {
+  detect_conflicts(table_, a, p, opt_.target_reasoning, out);
+}
 
 bool Search::violates(const Constraint& c, int agent) const {
   const PathRef p = cur_path_[agent];
@@ -380,8 +384,7 @@ bool Search::violates(const Constraint& c, int agent) const {
     }
     case ConstraintType::Edge:
       return agent == c.agent && c.t0 >= 1 && p.at(c.t0 - 1) == c.cell && p.at(c.t0) == c.cell2;
-    case ConstraintType::LengthMin:
-      return agent == c.agent && p.cost() <= c.t0;
+    case ConstraintType::LengthMin: return agent == c.agent && p.cost() <= c.t0;
     case ConstraintType::LengthMax:
       if (agent == c.agent) return p.cost() > c.t0;
       for (int t = c.t0; t < p.size; ++t)
@@ -513,7 +516,9 @@ int Search::generate_child(int parent, const std::vector<Constraint>& cons) {
   c.cost = p.cost;
   c.lb = p.lb;
   for (const Conflict& x : p.conflicts)
-    if (!std::binary_search(replan.begin(), replan.end(), x.a1) && !std::binary_search(replan.begin(), replan.end(), x.a2)) c.conflicts.push_back(x);
+    if (!std::binary_search(replan.begin(), replan.end(), x.a1) &&
+        !std::binary_search(replan.begin(), replan.end(), x.a2))
+      c.conflicts.push_back(x);
   apply_begin(c.id);
   for (int a : replan) {
     c.cost -= cur_path_[a].cost();
@@ -541,7 +546,7 @@ int Search::generate_child(int parent, const std::vector<Constraint>& cons) {
   c.d = count_pairs(c.conflicts);
   account(c);
   c.h = static_cast<int32_t>(std::max<int64_t>(0, p.lb + p.h - c.lb));  // pathmax
-  c.h_computed = opt_.heuristic == HeuristicKind::Zero;  // else computed when selected
+  c.h_computed = opt_.heuristic == HeuristicKind::Zero;                 // else computed when selected
   ++stats_.hl_generated;
   return c.id;
 }
@@ -608,8 +613,10 @@ void Search::expand(int id, Queue q) {
     Conflict rect;
     Branches rs;
     Rect r;
-    if (find_rectangle(n.split, r, rs, rect)) n.split = rect, split = rs;
-    else if (n.split.type == ConflictType::Rectangle) n.split.type = ConflictType::Vertex, split = split_conflict(n.split);
+    if (find_rectangle(n.split, r, rs, rect))
+      n.split = rect, split = rs;
+    else if (n.split.type == ConflictType::Rectangle)
+      n.split.type = ConflictType::Vertex, split = split_conflict(n.split);
   }
   n.status = NodeStatus::Expanded;
   n.chosen_from = q;

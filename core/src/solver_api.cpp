@@ -5,7 +5,8 @@
 
 namespace weecbs {
 
-Solver::Solver(const Instance& inst, const SolverOptions& opt, Observer* obs) : s_(std::make_unique<Search>(inst, opt, obs)) {
+Solver::Solver(const Instance& inst, const SolverOptions& opt, Observer* obs)
+    : s_(std::make_unique<Search>(inst, opt, obs)) {
   s_->owner = this;
 }
 Solver::~Solver() = default;
@@ -15,7 +16,9 @@ void Solver::begin() { s_->begin(); }
 bool Solver::step() { return s_->step(); }
 bool Solver::done() const { return s_->done(); }
 void Solver::set_cancel_flag(const std::atomic<bool>* flag) { s_->set_cancel_flag(flag); }
-void Solver::set_progress(std::function<void(const Solver&)> cb, double interval_s) { s_->set_progress(std::move(cb), interval_s); }
+void Solver::set_progress(std::function<void(const Solver&)> cb, double interval_s) {
+  s_->set_progress(std::move(cb), interval_s);
+}
 const Instance& Solver::instance() const { return s_->instance(); }
 const SolverOptions& Solver::options() const { return s_->options(); }
 const Stats& Solver::stats() const { return s_->stats(); }

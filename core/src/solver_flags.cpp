@@ -10,7 +10,8 @@ namespace {
 
 double number(const std::string& flag, const std::string& v, bool allow_inf) {
   double d = 0;
-  if (!parse_number(v, d, allow_inf)) throw UsageError(flag + " needs a number" + (allow_inf ? " or 'inf'" : "") + ", got '" + v + "'");
+  if (!parse_number(v, d, allow_inf))
+    throw UsageError(flag + " needs a number" + (allow_inf ? " or 'inf'" : "") + ", got '" + v + "'");
   return d;
 }
 
@@ -20,7 +21,9 @@ long long integer(const std::string& flag, const std::string& v) {
   return x;
 }
 
-void add(std::string& out, const char* flag, const std::string& value) { out.append(" ").append(flag).append(" ").append(value); }
+void add(std::string& out, const char* flag, const std::string& value) {
+  out.append(" ").append(flag).append(" ").append(value);
+}
 
 using F = SolverFlags;
 using O = SolverOptions;
@@ -31,7 +34,8 @@ constexpr auto T = FlagGroup::Trace;
 
 const SolverFlag kFlags[] = {
     {"--map", "-m", I, FlagValue::File, "FILE", "MovingAI map", [](F& f, S, S v) { f.map = v; }, nullptr},
-    {"--scen", "-a", I, FlagValue::File, "FILE", "MovingAI scen (the first K rows are the agents)", [](F& f, S, S v) { f.scen = v; }, nullptr},
+    {"--scen", "-a", I, FlagValue::File, "FILE", "MovingAI scen (the first K rows are the agents)",
+     [](F& f, S, S v) { f.scen = v; }, nullptr},
     {"--agents", "-k", I, FlagValue::Integer, "K", "number of agents",
      [](F& f, S flag, S v) {
        long long k = integer(flag, v);
@@ -42,12 +46,14 @@ const SolverFlag kFlags[] = {
     {"--high-level", nullptr, V, FlagValue::Choice, "H",
      "cbs | ecbs | eecbs | pp | cbspp (default eecbs; cbspp: eecbs with the wo low level and w_so 10000)",
      [](F& f, S, S v) {
-       if (!parse_high_level(v, f.options.high_level)) throw UsageError("--high-level must be cbs, ecbs, eecbs, pp or cbspp, got '" + v + "'");
+       if (!parse_high_level(v, f.options.high_level))
+         throw UsageError("--high-level must be cbs, ecbs, eecbs, pp or cbspp, got '" + v + "'");
      },
      [](const O& o, std::string& out) { add(out, "--high-level", to_string(o.high_level)); }},
     {"--low-level", nullptr, V, FlagValue::Choice, "L", "focal | wf | wo (default focal)",
      [](F& f, S, S v) {
-       if (!parse_low_level(v, f.options.policy.kind)) throw UsageError("--low-level must be focal, wf or wo, got '" + v + "'");
+       if (!parse_low_level(v, f.options.policy.kind))
+         throw UsageError("--low-level must be focal, wf or wo, got '" + v + "'");
      },
      [](const O& o, std::string& out) { add(out, "--low-level", to_string(o.policy.kind)); }},
     {"--suboptimality", "-w", V, FlagValue::Number, "W", "w_so, the bound on cost / optimal cost (default 1.2)",
@@ -59,7 +65,8 @@ const SolverFlag kFlags[] = {
      },
      [](const O& o, std::string& out) { add(out, "-w", num_text(o.policy.w_so)); }},
     {"--r", nullptr, V, FlagValue::Number, "R|adaptive",
-     "relative conflict weight for wf (number >= 0 or inf; default inf); adaptive:\nthe solver picks r per low-level search (docs/solver.md)",
+     "relative conflict weight for wf (number >= 0 or inf; default inf); adaptive:\nthe solver picks r per low-level "
+     "search (docs/solver.md)",
      [](F& f, S flag, S v) {
        if (v == "adaptive") {
          f.options.policy.r_adaptive = true;
@@ -72,7 +79,8 @@ const SolverFlag kFlags[] = {
        f.options.policy.r_adaptive = false;
      },
      [](const O& o, std::string& out) {
-       if (o.policy.kind == LowLevelKind::WF) add(out, "--r", o.policy.r_adaptive ? std::string("adaptive") : num_text(o.policy.r));
+       if (o.policy.kind == LowLevelKind::WF)
+         add(out, "--r", o.policy.r_adaptive ? std::string("adaptive") : num_text(o.policy.r));
      }},
     {"--wh", nullptr, V, FlagValue::Number, "WH", "cost-to-go weight w_h (default 1)",
      [](F& f, S flag, S v) {
@@ -90,7 +98,8 @@ const SolverFlag kFlags[] = {
      [](const O& o, std::string& out) {
        if (o.policy.kind == LowLevelKind::WO && o.policy.lb == LBMode::Improved) add(out, "--lb", "improved");
      }},
-    {"--target-conflicts", nullptr, V, FlagValue::None, nullptr, "count agents passing the goal after arrival in c (the paper's original code)",
+    {"--target-conflicts", nullptr, V, FlagValue::None, nullptr,
+     "count agents passing the goal after arrival in c (the paper's original code)",
      [](F& f, S, S) { f.options.target_conflicts = true; },
      [](const O& o, std::string& out) {
        if (o.target_conflicts) out += " --target-conflicts";
@@ -100,11 +109,13 @@ const SolverFlag kFlags[] = {
      [](const O& o, std::string& out) {
        if (!o.prioritize) out += " --no-prioritize";
      }},
-    {"--no-bypass", nullptr, V, FlagValue::None, nullptr, "no bypassing of conflicts", [](F& f, S, S) { f.options.bypass = false; },
+    {"--no-bypass", nullptr, V, FlagValue::None, nullptr, "no bypassing of conflicts",
+     [](F& f, S, S) { f.options.bypass = false; },
      [](const O& o, std::string& out) {
        if (!o.bypass) out += " --no-bypass";
      }},
-    {"--no-target", nullptr, V, FlagValue::None, nullptr, "no target reasoning (length constraints)", [](F& f, S, S) { f.options.target_reasoning = false; },
+    {"--no-target", nullptr, V, FlagValue::None, nullptr, "no target reasoning (length constraints)",
+     [](F& f, S, S) { f.options.target_reasoning = false; },
      [](const O& o, std::string& out) {
        if (!o.target_reasoning) out += " --no-target";
      }},
@@ -119,16 +130,20 @@ const SolverFlag kFlags[] = {
        if (!o.rectangle_reasoning) out += " --no-rectangle";
      }},
     {"--rectangle", nullptr, V, FlagValue::Choice, "sg|rm",
-     "rectangles from whole Manhattan paths (sg) or from the paths' Manhattan\nstretches around the conflict (rm, default)",
+     "rectangles from whole Manhattan paths (sg) or from the paths' Manhattan\nstretches around the conflict (rm, "
+     "default)",
      [](F& f, S, S v) {
-       if (!parse_rectangle(v, f.options.rectangle_kind)) throw UsageError("--rectangle must be sg or rm, got '" + v + "'");
+       if (!parse_rectangle(v, f.options.rectangle_kind))
+         throw UsageError("--rectangle must be sg or rm, got '" + v + "'");
      },
      [](const O& o, std::string& out) {
-       if (o.rectangle_reasoning && o.rectangle_kind != RectangleKind::RM) add(out, "--rectangle", to_string(o.rectangle_kind));
+       if (o.rectangle_reasoning && o.rectangle_kind != RectangleKind::RM)
+         add(out, "--rectangle", to_string(o.rectangle_kind));
      }},
     {"--heuristic", nullptr, V, FlagValue::Choice, "zero|cg|dg|wdg", "admissible high-level heuristic (default wdg)",
      [](F& f, S, S v) {
-       if (!parse_heuristic(v, f.options.heuristic)) throw UsageError("--heuristic must be zero, cg, dg or wdg, got '" + v + "'");
+       if (!parse_heuristic(v, f.options.heuristic))
+         throw UsageError("--heuristic must be zero, cg, dg or wdg, got '" + v + "'");
      },
      [](const O& o, std::string& out) {
        if (o.heuristic != HeuristicKind::WDG) add(out, "--heuristic", to_string(o.heuristic));
@@ -150,7 +165,8 @@ const SolverFlag kFlags[] = {
      },
      [](const O& o, std::string& out) { add(out, "-t", num_text(o.time_limit)); }},
     {"--clock", nullptr, V, FlagValue::Choice, "wall|cpu",
-     "clock of the time limit and runtime_s: wall (default) or the process CPU time\n(CLOCK_PROCESS_CPUTIME_ID, all threads)",
+     "clock of the time limit and runtime_s: wall (default) or the process CPU time\n(CLOCK_PROCESS_CPUTIME_ID, all "
+     "threads)",
      [](F& f, S, S v) {
        if (!parse_clock(v, f.options.clock)) throw UsageError("--clock must be wall or cpu, got '" + v + "'");
      },
@@ -177,8 +193,10 @@ const SolverFlag kFlags[] = {
      }},
     {"--trace-pops", nullptr, T, FlagValue::Integer, "all|none|N", "low-level pops recorded per search (default all)",
      [](F& f, S flag, S v) {
-       if (v == "all") f.trace_pops = -1;
-       else if (v == "none") f.trace_pops = 0;
+       if (v == "all")
+         f.trace_pops = -1;
+       else if (v == "none")
+         f.trace_pops = 0;
        else {
          f.trace_pops = integer(flag, v);
          if (f.trace_pops < 0) throw UsageError("--trace-pops must be all, none or a count >= 0");
@@ -235,8 +253,10 @@ std::string solver_flags_usage(FlagGroup group) {
     if (f.alias) left.append(f.alias).append(", ");
     left += f.name;
     if (f.value) left.append(" ").append(f.value);
-    if (left.size() < 28) left.resize(28, ' ');
-    else left += "  ";
+    if (left.size() < 28)
+      left.resize(28, ' ');
+    else
+      left += "  ";
     for (const char* h = f.help; *h; ++h) {
       left += *h;
       if (*h == '\n') left.append(28, ' ');
@@ -251,7 +271,8 @@ std::string solver_flags_summary(const char* indent, size_t width) {
   for (const SolverFlag& f : kFlags) {
     std::string item = f.name;
     if (f.value) item.append(" ").append(f.value);
-    if (line.size() > std::string(indent).size() && line.size() + 1 + item.size() > width) s += line + "\n", line = indent;
+    if (line.size() > std::string(indent).size() && line.size() + 1 + item.size() > width)
+      s += line + "\n", line = indent;
     if (line.size() > std::string(indent).size()) line += " ";
     line += item;
   }

@@ -27,14 +27,15 @@ bool Search::compute_h(CTNode& n) {
   } else {
     std::vector<uint64_t> pairs;
     for (const Conflict& c : n.conflicts)
-      pairs.push_back((static_cast<uint64_t>(std::min(c.a1, c.a2)) << 32) | static_cast<uint32_t>(std::max(c.a1, c.a2)));
+      pairs.push_back((static_cast<uint64_t>(std::min(c.a1, c.a2)) << 32) |
+                      static_cast<uint32_t>(std::max(c.a1, c.a2)));
     std::sort(pairs.begin(), pairs.end());
     pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
     for (uint64_t p : pairs) {
       const int a = static_cast<int>(p >> 32), b = static_cast<int>(p & 0xffffffffu);
       const int joint = pair_lower_bound(a, b, n.id);
       if (stats_.status != Status::Running) return true;  // a limit hit inside: the caller stops
-      if (joint < 0) return false;  // this pair has no solution under the node's constraints
+      if (joint < 0) return false;                        // this pair has no solution under the node's constraints
       const int delta = joint - cur_lb_[a] - cur_lb_[b];
       if (delta > 0) edges.push_back({a, b, opt_.heuristic == HeuristicKind::DG ? 1 : delta});
     }
@@ -86,7 +87,8 @@ int Search::pair_lower_bound(int a, int b, int node) {
   auto first_conflict = [&](const Sub& s, Conflict& out) -> bool {
     std::vector<Conflict> cs;
     pair_table_.insert(b, PathRef{s.path[1].data(), static_cast<int32_t>(s.path[1].size())});
-    detect_conflicts(pair_table_, a, PathRef{s.path[0].data(), static_cast<int32_t>(s.path[0].size())}, opt_.target_reasoning, cs);
+    detect_conflicts(pair_table_, a, PathRef{s.path[0].data(), static_cast<int32_t>(s.path[0].size())},
+                     opt_.target_reasoning, cs);
     pair_table_.remove(b);
     if (cs.empty()) return false;
     out = *std::min_element(cs.begin(), cs.end(), conflict_before);
@@ -99,8 +101,10 @@ int Search::pair_lower_bound(int a, int b, int node) {
   bool ok = true;
   for (int i = 0; i < 2 && ok; ++i) {  // a current path at its lower bound is already optimal
     const PathRef p = cur_path_[agent[i]];
-    if (p.cost() == cur_lb_[agent[i]]) root.path[i].assign(p.cells, p.cells + p.size), root.lb[i] = cur_lb_[agent[i]];
-    else ok = plan_one(root, i);
+    if (p.cost() == cur_lb_[agent[i]])
+      root.path[i].assign(p.cells, p.cells + p.size), root.lb[i] = cur_lb_[agent[i]];
+    else
+      ok = plan_one(root, i);
   }
   if (ok) open.push_back(std::move(root));
   for (int expansions = 0; !open.empty() && stats_.status == Status::Running; ++expansions) {

@@ -106,7 +106,6 @@ bool Search::corridor_split(int node, const Conflict& c, Conflict& out, Branches
   return violates(split.branch[0][0], c.a1) && violates(split.branch[1][0], c.a2);
 }
 
-
 // ---------------------------------------------------------------------------------------
 // Rectangle reasoning (Li et al., "Symmetry-Breaking Constraints for Grid-Based MAPF",
 // AAAI 2019, and its generalisation with entry points inside the paths, RM).
@@ -209,16 +208,18 @@ bool Search::find_rectangle(const Conflict& c, Rect& r, Branches& split, Conflic
       for (size_t x = x0; x < rect_exits_.size(); ++x) {
         const P lo = rect_entries_[e].p, hi = rect_exits_[x].p;
         if (lo.x != hi.x || lo.y != hi.y)
-          cands.push_back({h, static_cast<int>(e), static_cast<int>(x), lo, hi, static_cast<int64_t>(hi.x - lo.x + 1) * (hi.y - lo.y + 1)});
+          cands.push_back({h, static_cast<int>(e), static_cast<int>(x), lo, hi,
+                           static_cast<int64_t>(hi.x - lo.x + 1) * (hi.y - lo.y + 1)});
       }
   }
   if (cands.empty()) return false;
   const size_t n = std::min(kMaxChecks, cands.size());
-  std::partial_sort(cands.begin(), cands.begin() + static_cast<std::ptrdiff_t>(n), cands.end(), [](const RectCand& a, const RectCand& b) {
-    if (a.area != b.area) return a.area > b.area;
-    if (a.h != b.h) return a.h < b.h;  // a total order, so runs are deterministic
-    return a.entry != b.entry ? a.entry < b.entry : a.exit < b.exit;
-  });
+  std::partial_sort(cands.begin(), cands.begin() + static_cast<std::ptrdiff_t>(n), cands.end(),
+                    [](const RectCand& a, const RectCand& b) {
+                      if (a.area != b.area) return a.area > b.area;
+                      if (a.h != b.h) return a.h < b.h;  // a total order, so runs are deterministic
+                      return a.entry != b.entry ? a.entry < b.entry : a.exit < b.exit;
+                    });
 
   // Can agent i be at m before Q(m) + extra? Manhattan distance from the start first, the
   // BFS table only when that is not enough.

@@ -22,9 +22,9 @@ class StartDistances {
  private:
   int cells_ = 0, capacity_ = 0;
   std::vector<std::vector<uint16_t>> tables_;  // up to capacity_ slots, one allocation each
-  std::vector<int32_t> slot_of_;  // per agent, -1 when not cached
-  std::vector<int32_t> agent_in_; // per slot, -1 when free
-  std::vector<uint64_t> used_;    // per slot, last use (LRU)
+  std::vector<int32_t> slot_of_;               // per agent, -1 when not cached
+  std::vector<int32_t> agent_in_;              // per slot, -1 when free
+  std::vector<uint64_t> used_;                 // per slot, last use (LRU)
   uint64_t clock_ = 0;
 };
 

@@ -16,10 +16,13 @@ class TextLines {
     if (!std::getline(in_, line)) return false;
     ++number_;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.size() > kMaxLine) throw InputError(file_, number_, 0, "line is longer than " + std::to_string(kMaxLine) + " characters");
+    if (line.size() > kMaxLine)
+      throw InputError(file_, number_, 0, "line is longer than " + std::to_string(kMaxLine) + " characters");
     for (size_t i = 0; i < line.size(); ++i) {
       unsigned char ch = static_cast<unsigned char>(line[i]);
-      if (ch == 0 || (ch < 32 && ch != '\t')) throw InputError(file_, number_, static_cast<int>(i) + 1, "binary or control character " + describe(line[i]) + " (is this a text file?)");
+      if (ch == 0 || (ch < 32 && ch != '\t'))
+        throw InputError(file_, number_, static_cast<int>(i) + 1,
+                         "binary or control character " + describe(line[i]) + " (is this a text file?)");
     }
     return true;
   }

@@ -6,9 +6,9 @@
 #include <fstream>
 #include <vector>
 
-#include "trace_format.hpp"
 #include "ct_node.hpp"
 #include "json_out.hpp"
+#include "trace_format.hpp"
 #include "weecbs/atomic_file.hpp"
 
 namespace weecbs {
@@ -31,21 +31,46 @@ class ChromeSink : public TraceSink {
 
   void header(const Solver& s, const TraceOptions&) override {
     solver_ = &s;
-    j_.raw("{\"displayTimeUnit\":\"ms\",\"otherData\":{\"format\":\"weecbs-chrome\",\"solver\":\"weecbs " WEECBS_VERSION "\",\"params\":");
+    j_.raw("{\"displayTimeUnit\":\"ms\",\"otherData\":{\"format\":\"weecbs-chrome\",\"solver\":\"weecbs " WEECBS_VERSION
+           "\",\"params\":");
     j_.raw(trace_format::params_json(s.options(), TraceOptions{}).dump()).raw("},\"traceEvents\":[\n");
     j_.raw("{\"name\":\"process_name\",\"ph\":\"M\",\"pid\":1,\"tid\":1,\"args\":{\"name\":\"weecbs\"}}");
   }
   void node(const Solver&, const CTNode&) override {}
   void expand(const CTNode& n, Queue q, int order, const Conflict& c, double t_us) override {
     close_expansion(t_us);
-    ev("B", t_us).raw(",\"cat\":\"ct\",\"name\":\"expand #").num(order).raw("\",\"args\":{\"node\":").num(n.id).raw(",\"queue\":").str(to_string(q));
-    j_.raw(",\"cost\":").num(n.cost).raw(",\"lb\":").num(n.lb).raw(",\"d\":").num(n.d).raw(",\"conflict\":\"").raw(describe(c)).raw("\"}}");
+    ev("B", t_us)
+        .raw(",\"cat\":\"ct\",\"name\":\"expand #")
+        .num(order)
+        .raw("\",\"args\":{\"node\":")
+        .num(n.id)
+        .raw(",\"queue\":")
+        .str(to_string(q));
+    j_.raw(",\"cost\":")
+        .num(n.cost)
+        .raw(",\"lb\":")
+        .num(n.lb)
+        .raw(",\"d\":")
+        .num(n.d)
+        .raw(",\"conflict\":\"")
+        .raw(describe(c))
+        .raw("\"}}");
     open_expansion_ = true;
-    ev("C", t_us).raw(",\"name\":\"LB\",\"args\":{\"LB\":").num(solver_->stats().lb).raw(",\"node cost\":").num(n.cost).raw("}}");
+    ev("C", t_us)
+        .raw(",\"name\":\"LB\",\"args\":{\"LB\":")
+        .num(solver_->stats().lb)
+        .raw(",\"node cost\":")
+        .num(n.cost)
+        .raw("}}");
   }
   void solution(const CTNode& n, Queue, double t_us) override {
     close_expansion(t_us);
-    ev("i", t_us).raw(",\"s\":\"g\",\"name\":\"solution\",\"args\":{\"node\":").num(n.id).raw(",\"cost\":").num(n.cost).raw("}}");
+    ev("i", t_us)
+        .raw(",\"s\":\"g\",\"name\":\"solution\",\"args\":{\"node\":")
+        .num(n.id)
+        .raw(",\"cost\":")
+        .num(n.cost)
+        .raw("}}");
   }
   void bypass(const CTNode&) override {}
   void search_begin(const LLBegin& b, double t_us) override {
@@ -55,11 +80,26 @@ class ChromeSink : public TraceSink {
     pops_ = 0;
   }
   void pop(const LLPop& p) override {
-    if ((pops_++ & 255) == 0) ev("C", s_begin_ + 0.0).raw(",\"name\":\"OPEN/FOCAL\",\"args\":{\"OPEN\":").num(p.open_size).raw(",\"FOCAL\":").num(p.focal_size).raw("}}");
+    if ((pops_++ & 255) == 0)
+      ev("C", s_begin_ + 0.0)
+          .raw(",\"name\":\"OPEN/FOCAL\",\"args\":{\"OPEN\":")
+          .num(p.open_size)
+          .raw(",\"FOCAL\":")
+          .num(p.focal_size)
+          .raw("}}");
   }
   void search_end(const LLEnd& e, uint64_t, double t_us) override {
-    ev("X", s_begin_).raw(",\"cat\":\"ll\",\"name\":\"LL agent ").num(s_agent_).raw("\",\"dur\":").real(std::max(0.0, std::floor(t_us - s_begin_)));
-    j_.raw(",\"args\":{\"node\":").num(s_node_).raw(",\"expanded\":").num(static_cast<int64_t>(e.expanded)).raw(",\"found\":").boolean(e.found);
+    ev("X", s_begin_)
+        .raw(",\"cat\":\"ll\",\"name\":\"LL agent ")
+        .num(s_agent_)
+        .raw("\",\"dur\":")
+        .real(std::max(0.0, std::floor(t_us - s_begin_)));
+    j_.raw(",\"args\":{\"node\":")
+        .num(s_node_)
+        .raw(",\"expanded\":")
+        .num(static_cast<int64_t>(e.expanded))
+        .raw(",\"found\":")
+        .boolean(e.found);
     j_.raw(",\"lb\":").num(e.lb).raw(",\"cost\":").num(static_cast<int64_t>(e.path.size()) - 1).raw("}}");
   }
   void finish(const Solver& s, const TraceTruncation& t) override {

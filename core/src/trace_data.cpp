@@ -7,7 +7,8 @@
 
 namespace weecbs {
 
-void PopColumns::push(int32_t cell_, int32_t t_, int32_t g_, int32_t h_, int32_t c_, double fo, double ff, uint32_t o, uint32_t f, double fb) {
+void PopColumns::push(int32_t cell_, int32_t t_, int32_t g_, int32_t h_, int32_t c_, double fo, double ff, uint32_t o,
+                      uint32_t f, double fb) {
   cell.push_back(cell_);
   t.push_back(t_);
   g.push_back(g_);
@@ -52,7 +53,8 @@ void TraceData::set_node(const TraceNode& n, std::span<const Constraint> cons, s
   x.recorded = true;
   x.children = std::move(children);
   x.searches = std::move(srch);
-  if (expansion >= 0 || sol) x.expansion = expansion, x.chosen_from = q, x.is_solution = sol, x.has_split = has_split, x.split = split;
+  if (expansion >= 0 || sol)
+    x.expansion = expansion, x.chosen_from = q, x.is_solution = sol, x.has_split = has_split, x.split = split;
   x.cons_begin = static_cast<uint32_t>(constraints.size());
   x.cons_count = static_cast<uint32_t>(cons.size());
   constraints.insert(constraints.end(), cons.begin(), cons.end());
@@ -137,8 +139,9 @@ std::vector<Constraint> TraceData::constraints_at(int node) const {
 }
 
 size_t TraceData::bytes() const {
-  size_t b = nodes.capacity() * sizeof(TraceNode) + constraints.capacity() * sizeof(Constraint) + deltas.capacity() * sizeof(TraceDelta) +
-             cells.capacity() * 4 + searches.capacity() * sizeof(TraceSearch) + pops.bytes() + grid.free.capacity();
+  size_t b = nodes.capacity() * sizeof(TraceNode) + constraints.capacity() * sizeof(Constraint) +
+             deltas.capacity() * sizeof(TraceDelta) + cells.capacity() * 4 + searches.capacity() * sizeof(TraceSearch) +
+             pops.bytes() + grid.free.capacity();
   for (const TraceNode& n : nodes) b += (n.children.capacity() + n.searches.capacity()) * 4;
   return b;
 }

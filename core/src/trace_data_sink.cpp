@@ -1,6 +1,6 @@
 // Records a run straight into a TraceData (the viewer's in-app solve: no file round trip).
-#include "trace_format.hpp"
 #include "ct_node.hpp"
+#include "trace_format.hpp"
 
 namespace weecbs {
 namespace {
@@ -14,7 +14,10 @@ class DataSink : public TraceSink {
     d_ = TraceData{};
     d_.format_version = std::to_string(kTraceMajor) + "." + std::to_string(kTraceMinor);
     d_.solver_version = "weecbs " WEECBS_VERSION;
-    auto base = [](const std::string& p) { size_t k = p.find_last_of('/'); return k == std::string::npos ? p : p.substr(k + 1); };
+    auto base = [](const std::string& p) {
+      size_t k = p.find_last_of('/');
+      return k == std::string::npos ? p : p.substr(k + 1);
+    };
     d_.map_name = base(inst.map_path);
     d_.scen_name = base(inst.scen_path);
     d_.grid = inst.grid;
@@ -31,11 +34,17 @@ class DataSink : public TraceSink {
     for (const PathDelta& x : n.deltas) deltas_.push_back(TraceDelta{x.agent, x.lb, d_.add_path(x.path.span())});
     d_.set_node(t, n.constraints, deltas_);
   }
-  void expand(const CTNode& n, Queue q, int order, const Conflict& c, double) override { d_.mark_expanded(n.id, order, q, &c); }
+  void expand(const CTNode& n, Queue q, int order, const Conflict& c, double) override {
+    d_.mark_expanded(n.id, order, q, &c);
+  }
   void solution(const CTNode& n, Queue q, double) override { d_.mark_solution(n.id, q); }
   void bypass(const CTNode&) override {}
-  void search_begin(const LLBegin& b, double) override { cur_ = d_.begin_search(b.search_id, b.ct_node, b.agent, b.num_constraints, b.r()).id; }
-  void pop(const LLPop& p) override { d_.pops.push(p.cell, p.t, p.g, p.h, p.c, p.f_open, p.f_focal, p.open_size, p.focal_size, p.f_best); }
+  void search_begin(const LLBegin& b, double) override {
+    cur_ = d_.begin_search(b.search_id, b.ct_node, b.agent, b.num_constraints, b.r()).id;
+  }
+  void pop(const LLPop& p) override {
+    d_.pops.push(p.cell, p.t, p.g, p.h, p.c, p.f_open, p.f_focal, p.open_size, p.focal_size, p.f_best);
+  }
   void search_end(const LLEnd& e, uint64_t pops_recorded, double) override {
     TraceSearch& s = d_.searches[cur_];
     s.found = e.found;

@@ -21,8 +21,13 @@ json instance_json(const Instance& inst) {
       if (g.free[g.cell(r, c)]) row[c] = '.';
     rows.push_back(row);
   }
-  return json{{"map", base_name(inst.map_path)}, {"scen", base_name(inst.scen_path)}, {"width", g.width}, {"height", g.height},
-              {"grid", rows}, {"starts", inst.starts}, {"goals", inst.goals}};
+  return json{{"map", base_name(inst.map_path)},
+              {"scen", base_name(inst.scen_path)},
+              {"width", g.width},
+              {"height", g.height},
+              {"grid", rows},
+              {"starts", inst.starts},
+              {"goals", inst.goals}};
 }
 
 json instance_json(const TraceData& d) {
@@ -43,27 +48,60 @@ json params_json(const TraceParams& p) {
 }
 
 json params_json(const SolverOptions& o, const TraceOptions& t) {
-  return json{{"high_level", to_string(o.high_level)}, {"low_level", to_string(o.policy.kind)}, {"w_so", o.policy.w_so},
-              {"r", real(o.policy.r)}, {"r_adaptive", o.policy.r_adaptive}, {"w_h", o.policy.w_h}, {"lb", to_string(o.policy.lb)}, {"target_conflicts", o.target_conflicts},
-              {"prioritize", o.prioritize}, {"bypass", o.bypass}, {"target_reasoning", o.target_reasoning},
-              {"corridor_reasoning", o.corridor_reasoning}, {"rectangle_reasoning", o.rectangle_reasoning},
-              {"rectangle_kind", to_string(o.rectangle_kind)}, {"heuristic", to_string(o.heuristic)},
-              {"seed", o.seed}, {"time_limit", o.time_limit}, {"clock", to_string(o.clock)}, {"node_limit", o.node_limit}, {"memory_limit_mb", o.memory_limit_mb},
-              {"trace_pops", t.max_pops_per_search}, {"trace_max_events", t.max_events}};
+  return json{{"high_level", to_string(o.high_level)},
+              {"low_level", to_string(o.policy.kind)},
+              {"w_so", o.policy.w_so},
+              {"r", real(o.policy.r)},
+              {"r_adaptive", o.policy.r_adaptive},
+              {"w_h", o.policy.w_h},
+              {"lb", to_string(o.policy.lb)},
+              {"target_conflicts", o.target_conflicts},
+              {"prioritize", o.prioritize},
+              {"bypass", o.bypass},
+              {"target_reasoning", o.target_reasoning},
+              {"corridor_reasoning", o.corridor_reasoning},
+              {"rectangle_reasoning", o.rectangle_reasoning},
+              {"rectangle_kind", to_string(o.rectangle_kind)},
+              {"heuristic", to_string(o.heuristic)},
+              {"seed", o.seed},
+              {"time_limit", o.time_limit},
+              {"clock", to_string(o.clock)},
+              {"node_limit", o.node_limit},
+              {"memory_limit_mb", o.memory_limit_mb},
+              {"trace_pops", t.max_pops_per_search},
+              {"trace_max_events", t.max_events}};
 }
 
 json result_json(const Stats& s) {
-  return json{{"status", to_string(s.status)}, {"cost", s.cost}, {"lb", s.lb}, {"root_lb", s.root_lb}, {"root_cost", s.root_cost},
-              {"runtime_s", s.runtime_s}, {"preprocess_s", s.preprocess_s}, {"hl_expanded", s.hl_expanded}, {"hl_generated", s.hl_generated},
-              {"ll_calls", s.ll_calls}, {"ll_expanded", s.ll_expanded}, {"ll_generated", s.ll_generated}, {"bypasses", s.bypasses},
-              {"cardinal", s.cardinal}, {"semi", s.semi}, {"non", s.non}, {"target_splits", s.target_splits},
-              {"corridor_splits", s.corridor_splits}, {"rectangle_splits", s.rectangle_splits}, {"heuristic_ll_calls", s.heuristic_ll_calls},
+  return json{{"status", to_string(s.status)},
+              {"cost", s.cost},
+              {"lb", s.lb},
+              {"root_lb", s.root_lb},
+              {"root_cost", s.root_cost},
+              {"runtime_s", s.runtime_s},
+              {"preprocess_s", s.preprocess_s},
+              {"hl_expanded", s.hl_expanded},
+              {"hl_generated", s.hl_generated},
+              {"ll_calls", s.ll_calls},
+              {"ll_expanded", s.ll_expanded},
+              {"ll_generated", s.ll_generated},
+              {"bypasses", s.bypasses},
+              {"cardinal", s.cardinal},
+              {"semi", s.semi},
+              {"non", s.non},
+              {"target_splits", s.target_splits},
+              {"corridor_splits", s.corridor_splits},
+              {"rectangle_splits", s.rectangle_splits},
+              {"heuristic_ll_calls", s.heuristic_ll_calls},
               {"heuristic_ll_expanded", s.heuristic_ll_expanded}};
 }
 
 json truncation_json(const TraceTruncation& t) {
-  return json{{"any", t.any()}, {"pops_dropped", t.pops_dropped}, {"searches_dropped", t.searches_dropped},
-              {"nodes_dropped", t.nodes_dropped}, {"events_dropped", t.events_dropped}};
+  return json{{"any", t.any()},
+              {"pops_dropped", t.pops_dropped},
+              {"searches_dropped", t.searches_dropped},
+              {"nodes_dropped", t.nodes_dropped},
+              {"events_dropped", t.events_dropped}};
 }
 
 const char* status_name(NodeStatus s) { return node_status_name(s); }
@@ -79,12 +117,14 @@ bool parse_queue(const std::string& s, Queue& out) {
   return false;
 }
 bool parse_status(const std::string& s, Status& out) {
-  for (Status x : {Status::Running, Status::Solved, Status::Timeout, Status::NoSolution, Status::NodeLimit, Status::Memory, Status::Cancelled})
+  for (Status x : {Status::Running, Status::Solved, Status::Timeout, Status::NoSolution, Status::NodeLimit,
+                   Status::Memory, Status::Cancelled})
     if (s == to_string(x)) return out = x, true;
   return false;
 }
 bool parse_conflict_type(const std::string& s, ConflictType& out) {
-  for (ConflictType x : {ConflictType::Vertex, ConflictType::Edge, ConflictType::Target, ConflictType::Corridor, ConflictType::Rectangle})
+  for (ConflictType x : {ConflictType::Vertex, ConflictType::Edge, ConflictType::Target, ConflictType::Corridor,
+                         ConflictType::Rectangle})
     if (s == to_string(x)) return out = x, true;
   return false;
 }

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <vector>
 
-#include "trace_format.hpp"
 #include "ct_node.hpp"
+#include "trace_format.hpp"
 #include "trace_json_writer.hpp"
 #include "weecbs/atomic_file.hpp"
 
@@ -41,16 +41,21 @@ class JsonSink : public TraceSink {
     for (const PathDelta& d : n.deltas) v.deltas.push_back({d.agent, d.lb, d.path.span()});
     w_->node(v);
   }
-  void expand(const CTNode& n, Queue q, int order, const Conflict& c, double t_us) override { w_->expand(n.id, order, q, c, t_us); }
+  void expand(const CTNode& n, Queue q, int order, const Conflict& c, double t_us) override {
+    w_->expand(n.id, order, q, c, t_us);
+  }
   void solution(const CTNode& n, Queue q, double t_us) override { w_->solution(n.id, q, t_us); }
   void bypass(const CTNode& b) override { w_->bypass(b.id, b.parent); }
   void search_begin(const LLBegin& b, double t_us) override {
     w_->search_begin(b.search_id, b.ct_node, b.agent, b.num_constraints, b.r(), t_us);
     t_begin_ = t_us;
   }
-  void pop(const LLPop& p) override { w_->pop(p.cell, p.t, p.g, p.h, p.c, p.f_open, p.f_focal, p.open_size, p.focal_size, p.f_best); }
+  void pop(const LLPop& p) override {
+    w_->pop(p.cell, p.t, p.g, p.h, p.c, p.f_open, p.f_focal, p.open_size, p.focal_size, p.f_best);
+  }
   void search_end(const LLEnd& e, uint64_t pops_recorded, double t_us) override {
-    w_->search_end(e.found, e.aborted, e.lb, e.conflicts, e.expanded, e.generated, pops_recorded, t_us - t_begin_, e.path);
+    w_->search_end(e.found, e.aborted, e.lb, e.conflicts, e.expanded, e.generated, pops_recorded, t_us - t_begin_,
+                   e.path);
   }
   void finish(const Solver& s, const TraceTruncation& t) override {
     w_->finish(trace_format::truncation_json(t).dump(), trace_format::result_json(s.stats()).dump());

@@ -33,7 +33,13 @@ void TraceJsonWriter::node(const TraceNodeView& n) {
   j_.raw("],\"paths\":[");
   for (size_t i = 0; i < n.deltas.size(); ++i) {
     if (i) j_.ch(',');
-    j_.ch('[').num(n.deltas[i].agent).ch(',').num(n.deltas[i].lb).ch(',').ints(n.deltas[i].path.begin(), n.deltas[i].path.end()).ch(']');
+    j_.ch('[')
+        .num(n.deltas[i].agent)
+        .ch(',')
+        .num(n.deltas[i].lb)
+        .ch(',')
+        .ints(n.deltas[i].path.begin(), n.deltas[i].path.end())
+        .ch(']');
   }
   j_.raw("]}");
 }
@@ -42,13 +48,26 @@ void TraceJsonWriter::expand(int node, int order, Queue q, const Conflict& c, do
   sep();
   j_.raw("{\"e\":\"expand\",\"node\":").num(node).raw(",\"order\":").num(order).raw(",\"queue\":").str(to_string(q));
   j_.raw(",\"t_us\":").real(std::floor(t_us)).raw(",\"split\":");
-  j_.raw("{\"type\":").str(to_string(c.type)).raw(",\"a1\":").num(c.a1).raw(",\"a2\":").num(c.a2).raw(",\"cell1\":").num(c.cell1);
+  j_.raw("{\"type\":")
+      .str(to_string(c.type))
+      .raw(",\"a1\":")
+      .num(c.a1)
+      .raw(",\"a2\":")
+      .num(c.a2)
+      .raw(",\"cell1\":")
+      .num(c.cell1);
   j_.raw(",\"cell2\":").num(c.cell2).raw(",\"t\":").num(c.t).raw(",\"card\":").str(to_string(c.card)).raw("}}");
 }
 
 void TraceJsonWriter::solution(int node, Queue q, double t_us) {
   sep();
-  j_.raw("{\"e\":\"solution\",\"node\":").num(node).raw(",\"queue\":").str(to_string(q)).raw(",\"t_us\":").real(std::floor(t_us)).raw("}");
+  j_.raw("{\"e\":\"solution\",\"node\":")
+      .num(node)
+      .raw(",\"queue\":")
+      .str(to_string(q))
+      .raw(",\"t_us\":")
+      .real(std::floor(t_us))
+      .raw("}");
 }
 
 void TraceJsonWriter::bypass(int node, int of) {
@@ -64,18 +83,21 @@ void TraceJsonWriter::search_begin(int id, int node, int agent, int constraints,
   chunks_ = 0;
 }
 
-void TraceJsonWriter::pop(int32_t cell, int32_t t, int32_t g, int32_t h, int32_t c, double f_open, double f_focal, uint32_t open, uint32_t focal,
-                          double f_best) {
+void TraceJsonWriter::pop(int32_t cell, int32_t t, int32_t g, int32_t h, int32_t c, double f_open, double f_focal,
+                          uint32_t open, uint32_t focal, double f_best) {
   cols_.push(cell, t, g, h, c, f_open, f_focal, open, focal, f_best);
   if (cols_.size() >= kChunk) flush_pops();
 }
 
-void TraceJsonWriter::search_end(bool found, bool aborted, int lb, int conflicts, uint64_t expanded, uint64_t generated, uint64_t pops_recorded,
-                                 double dur_us, std::span<const int32_t> path) {
+void TraceJsonWriter::search_end(bool found, bool aborted, int lb, int conflicts, uint64_t expanded, uint64_t generated,
+                                 uint64_t pops_recorded, double dur_us, std::span<const int32_t> path) {
   flush_pops();
   j_.raw("],\"found\":").boolean(found).raw(",\"aborted\":").boolean(aborted).raw(",\"lb\":").num(lb);
   j_.raw(",\"path_conflicts\":").num(conflicts).raw(",\"expanded\":").num(static_cast<int64_t>(expanded));
-  j_.raw(",\"generated\":").num(static_cast<int64_t>(generated)).raw(",\"pops_recorded\":").num(static_cast<int64_t>(pops_recorded));
+  j_.raw(",\"generated\":")
+      .num(static_cast<int64_t>(generated))
+      .raw(",\"pops_recorded\":")
+      .num(static_cast<int64_t>(pops_recorded));
   j_.raw(",\"dur_us\":").real(std::floor(dur_us)).raw(",\"path\":").ints(path.begin(), path.end()).raw("}");
 }
 
@@ -94,8 +116,14 @@ void TraceJsonWriter::flush_pops() {
   j_.raw(",\"cell\":").ints(cols_.cell.begin(), cols_.cell.end()).raw(",\"t\":").ints(cols_.t.begin(), cols_.t.end());
   j_.raw(",\"g\":").ints(cols_.g.begin(), cols_.g.end()).raw(",\"h\":").ints(cols_.h.begin(), cols_.h.end());
   j_.raw(",\"c\":").ints(cols_.c.begin(), cols_.c.end());
-  j_.raw(",\"f_open\":").reals(cols_.f_open.begin(), cols_.f_open.end()).raw(",\"f_focal\":").reals(cols_.f_focal.begin(), cols_.f_focal.end());
-  j_.raw(",\"open\":").ints(cols_.open.begin(), cols_.open.end()).raw(",\"focal\":").ints(cols_.focal.begin(), cols_.focal.end());
+  j_.raw(",\"f_open\":")
+      .reals(cols_.f_open.begin(), cols_.f_open.end())
+      .raw(",\"f_focal\":")
+      .reals(cols_.f_focal.begin(), cols_.f_focal.end());
+  j_.raw(",\"open\":")
+      .ints(cols_.open.begin(), cols_.open.end())
+      .raw(",\"focal\":")
+      .ints(cols_.focal.begin(), cols_.focal.end());
   j_.raw(",\"f_best\":").reals(cols_.f_best.begin(), cols_.f_best.end()).raw("}");
   cols_.clear();
 }

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "weecbs/constraint.hpp"
-#include "weecbs/conflict.hpp"
 #include "ct_node.hpp"
 #include "json_out.hpp"
+#include "weecbs/conflict.hpp"
+#include "weecbs/constraint.hpp"
 #include "weecbs/trace_data.hpp"
 
 namespace weecbs {
@@ -40,9 +40,10 @@ class TraceJsonWriter {
   void solution(int node, Queue q, double t_us);
   void bypass(int node, int of);
   void search_begin(int id, int node, int agent, int constraints, double r, double t_us);  // r: NaN to leave it out
-  void pop(int32_t cell, int32_t t, int32_t g, int32_t h, int32_t c, double f_open, double f_focal, uint32_t open, uint32_t focal, double f_best);
-  void search_end(bool found, bool aborted, int lb, int conflicts, uint64_t expanded, uint64_t generated, uint64_t pops_recorded, double dur_us,
-                  std::span<const int32_t> path);
+  void pop(int32_t cell, int32_t t, int32_t g, int32_t h, int32_t c, double f_open, double f_focal, uint32_t open,
+           uint32_t focal, double f_best);
+  void search_end(bool found, bool aborted, int lb, int conflicts, uint64_t expanded, uint64_t generated,
+                  uint64_t pops_recorded, double dur_us, std::span<const int32_t> path);
   void finish(const std::string& truncation_json, const std::string& result_json);  // flushes; check the stream after
 
  private:

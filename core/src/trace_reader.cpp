@@ -80,8 +80,10 @@ class Dom {
       return;
     }
     json& top = *stack_.back();
-    if (top.is_array()) top.push_back(std::move(v));
-    else top[key_] = std::move(v);
+    if (top.is_array())
+      top.push_back(std::move(v));
+    else
+      top[key_] = std::move(v);
   }
   void open(json v) {
     json* slot;
@@ -122,7 +124,9 @@ class Reader : public nlohmann::json_sax<json> {
   bool boolean(bool v) override { return scalar(json(v)); }
   bool number_integer(number_integer_t v) override { return pops_mode_ ? pop_num(json(v)) : scalar(json(v)); }
   bool number_unsigned(number_unsigned_t v) override { return pops_mode_ ? pop_num(json(v)) : scalar(json(v)); }
-  bool number_float(number_float_t v, const string_t&) override { return pops_mode_ ? pop_num(json(v)) : scalar(json(v)); }
+  bool number_float(number_float_t v, const string_t&) override {
+    return pops_mode_ ? pop_num(json(v)) : scalar(json(v));
+  }
   bool string(string_t& v) override {
     if (pops_mode_) bad_pops("strings are not allowed in pop columns");
     return scalar(json(v));
@@ -156,8 +160,11 @@ class Reader : public nlohmann::json_sax<json> {
     if (depth_ == 1) {
       section_ = k;
       if (!seen_.insert(k).second) fail(file_, "", "\"" + k.substr(0, 40) + "\" appears twice at the top level");
-      if (k == "instance" || k == "params" || k == "truncated" || k == "result" || k == "format" || k == "version" || k == "solver") dom_.reset(top_[k]);
-      else dom_.reset(ignored_);  // unknown sections are skipped (forward compatible within 1.x)
+      if (k == "instance" || k == "params" || k == "truncated" || k == "result" || k == "format" || k == "version" ||
+          k == "solver")
+        dom_.reset(top_[k]);
+      else
+        dom_.reset(ignored_);  // unknown sections are skipped (forward compatible within 1.x)
       return true;
     }
     if (pops_mode_) {
@@ -228,7 +235,8 @@ class Reader : public nlohmann::json_sax<json> {
   }
   bool parse_error(std::size_t pos, const std::string&, const nlohmann::detail::exception& ex) override {
     std::string msg = ex.what();
-    if (msg.find("unexpected end of input") != std::string::npos || pos >= size_) fail(file_, "byte " + std::to_string(pos), "the trace is truncated (unexpected end of file)");
+    if (msg.find("unexpected end of input") != std::string::npos || pos >= size_)
+      fail(file_, "byte " + std::to_string(pos), "the trace is truncated (unexpected end of file)");
     fail(file_, "byte " + std::to_string(pos), "malformed JSON: " + msg);
   }
 
@@ -236,7 +244,8 @@ class Reader : public nlohmann::json_sax<json> {
     if (!seen_.count("format")) fail(file_, "", "not a weecbs trace (no \"format\" field)");
     for (const char* k : {"instance", "params", "events"})
       if (!seen_.count(k)) fail(file_, "", std::string("the trace has no \"") + k + "\" section");
-    if (!seen_.count("result")) fail(file_, "", "the trace has no result (truncated, or the run was killed while writing)");
+    if (!seen_.count("result"))
+      fail(file_, "", "the trace has no result (truncated, or the run was killed while writing)");
     read_result();
     validate();
     d_.finished = true;
@@ -280,7 +289,8 @@ class Reader : public nlohmann::json_sax<json> {
       fail(file_, "version", "cannot read version '" + s + "'");
     }
     if (major != kTraceMajor)
-      fail(file_, "version", "trace format version " + s + " is not supported (this viewer reads " + std::to_string(kTraceMajor) + ".x)");
+      fail(file_, "version",
+           "trace format version " + s + " is not supported (this viewer reads " + std::to_string(kTraceMajor) + ".x)");
     d_.format_version = s;
   }
   template <class T>
@@ -288,7 +298,8 @@ class Reader : public nlohmann::json_sax<json> {
     auto it = j.find(key);
     if (it == j.end()) fail(file_, where_, std::string("missing \"") + key + "\"");
     T v{};
-    if (!convert(*it, v)) fail(file_, where_, std::string("\"") + key + "\" has the wrong type or is out of range: " + describe(*it));
+    if (!convert(*it, v))
+      fail(file_, where_, std::string("\"") + key + "\" has the wrong type or is out of range: " + describe(*it));
     return v;
   }
   // An optional field: the default when absent, else checked like get().
@@ -308,13 +319,15 @@ class Reader : public nlohmann::json_sax<json> {
     const int w = get<int>(in, "width", "instance"), h = get<int>(in, "height", "instance");
     if (w <= 0 || h <= 0 || static_cast<long long>(w) * h > (1 << 24)) fail(file_, "instance", "bad map size");
     auto rows = get<std::vector<std::string>>(in, "grid", "instance");
-    if (static_cast<int>(rows.size()) != h) fail(file_, "instance.grid", "has " + std::to_string(rows.size()) + " rows, height is " + std::to_string(h));
+    if (static_cast<int>(rows.size()) != h)
+      fail(file_, "instance.grid", "has " + std::to_string(rows.size()) + " rows, height is " + std::to_string(h));
     d_.grid = Grid{};
     d_.grid.width = w;
     d_.grid.height = h;
     d_.grid.free.assign(static_cast<size_t>(w) * h, 0);
     for (int r = 0; r < h; ++r) {
-      if (static_cast<int>(rows[r].size()) != w) fail(file_, "instance.grid row " + std::to_string(r), "has the wrong width");
+      if (static_cast<int>(rows[r].size()) != w)
+        fail(file_, "instance.grid row " + std::to_string(r), "has the wrong width");
       for (int c = 0; c < w; ++c) {
         char ch = rows[r][c];
         if (ch != '.' && ch != '@') fail(file_, "instance.grid row " + std::to_string(r), "unknown character");
@@ -327,16 +340,20 @@ class Reader : public nlohmann::json_sax<json> {
     d_.grid.name = d_.map_name;
     d_.starts = get<std::vector<int>>(in, "starts", "instance");
     d_.goals = get<std::vector<int>>(in, "goals", "instance");
-    if (d_.starts.size() != d_.goals.size() || d_.starts.empty()) fail(file_, "instance", "needs as many starts as goals (at least one)");
+    if (d_.starts.size() != d_.goals.size() || d_.starts.empty())
+      fail(file_, "instance", "needs as many starts as goals (at least one)");
     for (size_t a = 0; a < d_.starts.size(); ++a)
-      if (!d_.grid.is_free(d_.starts[a]) || !d_.grid.is_free(d_.goals[a])) fail(file_, "instance", "agent " + std::to_string(a) + " has a start or goal off the free cells");
+      if (!d_.grid.is_free(d_.starts[a]) || !d_.grid.is_free(d_.goals[a]))
+        fail(file_, "instance", "agent " + std::to_string(a) + " has a start or goal off the free cells");
   }
   void read_params() {
     const json& p = top_["params"];
     if (!p.is_object()) fail(file_, "params", "must be an object");
     SolverOptions& o = d_.params.solver;
-    if (!parse_high_level(get<std::string>(p, "high_level", "params"), o.high_level)) fail(file_, "params", "unknown high_level");
-    if (!parse_low_level(get<std::string>(p, "low_level", "params"), o.policy.kind)) fail(file_, "params", "unknown low_level");
+    if (!parse_high_level(get<std::string>(p, "high_level", "params"), o.high_level))
+      fail(file_, "params", "unknown high_level");
+    if (!parse_low_level(get<std::string>(p, "low_level", "params"), o.policy.kind))
+      fail(file_, "params", "unknown low_level");
     if (!parse_lb_mode(get<std::string>(p, "lb", "params"), o.policy.lb)) fail(file_, "params", "unknown lb");
     o.policy.w_so = get_real(p, "w_so", "params");
     o.policy.w_h = get_real(p, "w_h", "params");
@@ -355,7 +372,8 @@ class Reader : public nlohmann::json_sax<json> {
     const std::string clock = opt(p, "clock", std::string("wall"), "params");  // older traces: wall
     if (!parse_clock(clock, o.clock)) fail(file_, "params", "unknown clock '" + clock + "'");
     d_.params.heuristic = opt(p, "heuristic", std::string("zero"), "params");
-    if (!parse_heuristic(d_.params.heuristic, o.heuristic)) fail(file_, "params", "unknown heuristic '" + d_.params.heuristic + "'");
+    if (!parse_heuristic(d_.params.heuristic, o.heuristic))
+      fail(file_, "params", "unknown heuristic '" + d_.params.heuristic + "'");
     d_.params.trace_pops = opt(p, "trace_pops", -1LL, "params");
     d_.params.trace_max_events = opt(p, "trace_max_events", -1LL, "params");
   }
@@ -425,8 +443,10 @@ class Reader : public nlohmann::json_sax<json> {
   }
   Conflict conflict_of(const json& s) {
     Conflict c;
-    if (!tf::parse_conflict_type(get<std::string>(s, "type", where()), c.type)) fail(file_, where(), "unknown conflict type");
-    if (!tf::parse_cardinality(get<std::string>(s, "card", where()), c.card)) fail(file_, where(), "unknown cardinality");
+    if (!tf::parse_conflict_type(get<std::string>(s, "type", where()), c.type))
+      fail(file_, where(), "unknown conflict type");
+    if (!tf::parse_cardinality(get<std::string>(s, "card", where()), c.card))
+      fail(file_, where(), "unknown cardinality");
     c.a1 = agent_checked(get<int64_t>(s, "a1", where()));
     c.a2 = agent_checked(get<int64_t>(s, "a2", where()));
     c.cell1 = cell_checked(get<int64_t>(s, "cell1", where()));
@@ -443,9 +463,11 @@ class Reader : public nlohmann::json_sax<json> {
       TraceNode n;
       n.id = node_id_checked(get<int64_t>(e, "id", where()));
       n.parent = get<int32_t>(e, "parent", where());
-      if (n.parent < -1 || n.parent >= n.id) fail(file_, where(), "node " + std::to_string(n.id) + " has a bad parent " + std::to_string(n.parent));
+      if (n.parent < -1 || n.parent >= n.id)
+        fail(file_, where(), "node " + std::to_string(n.id) + " has a bad parent " + std::to_string(n.parent));
       n.depth = get<int32_t>(e, "depth", where());
-      if (!tf::parse_node_status(get<std::string>(e, "status", where()), n.status)) fail(file_, where(), "unknown node status");
+      if (!tf::parse_node_status(get<std::string>(e, "status", where()), n.status))
+        fail(file_, where(), "unknown node status");
       n.is_bypass = get<bool>(e, "bypass", where());
       n.cost = get<int64_t>(e, "cost", where());
       n.lb = get<int64_t>(e, "lb", where());
@@ -456,7 +478,8 @@ class Reader : public nlohmann::json_sax<json> {
       cons_.clear();
       for (const json& c : get<json>(e, "constraints", where())) {
         std::vector<int64_t> v;
-        if (!convert(c, v) || v.size() != 6 || v[1] < 0 || v[1] > 3) fail(file_, where(), "a constraint is [agent, type 0-3, cell, cell2, t0, t1]");
+        if (!convert(c, v) || v.size() != 6 || v[1] < 0 || v[1] > 3)
+          fail(file_, where(), "a constraint is [agent, type 0-3, cell, cell2, t0, t1]");
         Constraint k;
         k.agent = agent_checked(v[0]);
         k.type = static_cast<ConstraintType>(v[1]);
@@ -471,19 +494,22 @@ class Reader : public nlohmann::json_sax<json> {
         if (!d.is_array() || d.size() != 3) fail(file_, where(), "a path entry is [agent, lb, [cells]]");
         TraceDelta x;
         int64_t agent = 0;
-        if (!convert(d[0], agent) || !convert(d[1], x.lb)) fail(file_, where(), "a path entry is [agent, lb, [cells]] (integers)");
+        if (!convert(d[0], agent) || !convert(d[1], x.lb))
+          fail(file_, where(), "a path entry is [agent, lb, [cells]] (integers)");
         x.agent = agent_checked(agent);
         x.path = path_checked(d[2]);
         deltas_.push_back(x);
       }
-      if (n.id < static_cast<int>(d_.nodes.size()) && d_.nodes[n.id].recorded) fail(file_, where(), "node " + std::to_string(n.id) + " appears twice");
+      if (n.id < static_cast<int>(d_.nodes.size()) && d_.nodes[n.id].recorded)
+        fail(file_, where(), "node " + std::to_string(n.id) + " appears twice");
       d_.set_node(n, cons_, deltas_);
     } else if (kind == "search") {
       const int id = node_id_checked(get<int64_t>(e, "id", where()));
       const int node = get<int32_t>(e, "node", where());
       if (node < -1 || node > max_id_) fail(file_, where(), "bad CT node " + std::to_string(node));
-      TraceSearch& s = d_.begin_search(id, node, agent_checked(get<int64_t>(e, "agent", where())), get<int32_t>(e, "constraints", where()),
-                                      e.contains("r") ? get_real(e, "r", where()) : std::numeric_limits<double>::quiet_NaN());
+      TraceSearch& s = d_.begin_search(
+          id, node, agent_checked(get<int64_t>(e, "agent", where())), get<int32_t>(e, "constraints", where()),
+          e.contains("r") ? get_real(e, "r", where()) : std::numeric_limits<double>::quiet_NaN());
       if (!std::isnan(s.r) && !(s.r >= 0)) fail(file_, where(), "r must be >= 0 or \"inf\"");
       s.found = get<bool>(e, "found", where());
       s.aborted = opt(e, "aborted", false, where());
@@ -569,7 +595,8 @@ class Reader : public nlohmann::json_sax<json> {
     const uint64_t n = chunk_len_[0];
     for (int i = 0; i < 10; ++i)
       if (chunk_len_[i] != n) bad_pops("columns of a chunk have different lengths");
-    if (chunk_n_ >= 0 && static_cast<uint64_t>(chunk_n_) != n) bad_pops("chunk says n=" + std::to_string(chunk_n_) + " but has " + std::to_string(n) + " pops");
+    if (chunk_n_ >= 0 && static_cast<uint64_t>(chunk_n_) != n)
+      bad_pops("chunk says n=" + std::to_string(chunk_n_) + " but has " + std::to_string(n) + " pops");
     for (int32_t c : std::span<const int32_t>(d_.pops.cell.data() + chunk_start_, n)) cell_checked(c);
   }
 
@@ -605,13 +632,16 @@ class Reader : public nlohmann::json_sax<json> {
     const bool root_unfinished = d_.nodes.size() == 1 && !d_.nodes[0].recorded && d_.nodes[0].children.empty() &&
                                  d_.expansions.empty() && d_.solution_node < 0 && d_.result.status != Status::Solved;
     for (const TraceNode& n : d_.nodes) {
-      if (!n.recorded && d_.truncation.nodes_dropped == 0 && !root_unfinished) fail(file_, "", "node " + std::to_string(n.id) + " is referenced but never recorded");
+      if (!n.recorded && d_.truncation.nodes_dropped == 0 && !root_unfinished)
+        fail(file_, "", "node " + std::to_string(n.id) + " is referenced but never recorded");
       if (n.recorded && n.parent >= 0 && !d_.nodes[n.parent].recorded && d_.truncation.nodes_dropped == 0)
         fail(file_, "", "node " + std::to_string(n.id) + " has an unrecorded parent");
     }
     for (const TraceSearch& s : d_.searches)
-      if (s.node >= static_cast<int>(d_.nodes.size())) fail(file_, "", "search " + std::to_string(s.id) + " refers to a missing node");
-    if (d_.solution_node >= 0 && (d_.solution_node >= static_cast<int>(d_.nodes.size()) || !d_.nodes[d_.solution_node].recorded))
+      if (s.node >= static_cast<int>(d_.nodes.size()))
+        fail(file_, "", "search " + std::to_string(s.id) + " refers to a missing node");
+    if (d_.solution_node >= 0 &&
+        (d_.solution_node >= static_cast<int>(d_.nodes.size()) || !d_.nodes[d_.solution_node].recorded))
       fail(file_, "", "the solution node was not recorded");
   }
 };
@@ -620,7 +650,8 @@ class Reader : public nlohmann::json_sax<json> {
 // blocks (nlohmann reads through the streambuf, so the exception leaves the parser cleanly).
 class BlockReader : public std::streambuf {
  public:
-  BlockReader(std::ifstream& in, const std::string& path, TraceReadControl& c) : in_(in), path_(path), c_(c), buf_(size_t{1} << 20) {}
+  BlockReader(std::ifstream& in, const std::string& path, TraceReadControl& c)
+      : in_(in), path_(path), c_(c), buf_(size_t{1} << 20) {}
 
  protected:
   int_type underflow() override {

@@ -1,7 +1,7 @@
 #include "weecbs/trace.hpp"
 
-#include "weecbs/solver.hpp"
 #include "ct_node.hpp"
+#include "weecbs/solver.hpp"
 
 namespace weecbs {
 
@@ -9,27 +9,48 @@ namespace {
 class TeeSink : public TraceSink {
  public:
   explicit TeeSink(std::vector<std::unique_ptr<TraceSink>> s) : s_(std::move(s)) {}
-  void header(const Solver& s, const TraceOptions& o) override { for (auto& x : s_) x->header(s, o); }
-  void node(const Solver& s, const CTNode& n) override { for (auto& x : s_) x->node(s, n); }
-  void expand(const CTNode& n, Queue q, int order, const Conflict& c, double t) override { for (auto& x : s_) x->expand(n, q, order, c, t); }
-  void solution(const CTNode& n, Queue q, double t) override { for (auto& x : s_) x->solution(n, q, t); }
-  void bypass(const CTNode& b) override { for (auto& x : s_) x->bypass(b); }
-  void search_begin(const LLBegin& b, double t) override { for (auto& x : s_) x->search_begin(b, t); }
-  void pop(const LLPop& p) override { for (auto& x : s_) x->pop(p); }
-  void search_end(const LLEnd& e, uint64_t n, double t) override { for (auto& x : s_) x->search_end(e, n, t); }
-  void finish(const Solver& s, const TraceTruncation& t) override { for (auto& x : s_) x->finish(s, t); }
+  void header(const Solver& s, const TraceOptions& o) override {
+    for (auto& x : s_) x->header(s, o);
+  }
+  void node(const Solver& s, const CTNode& n) override {
+    for (auto& x : s_) x->node(s, n);
+  }
+  void expand(const CTNode& n, Queue q, int order, const Conflict& c, double t) override {
+    for (auto& x : s_) x->expand(n, q, order, c, t);
+  }
+  void solution(const CTNode& n, Queue q, double t) override {
+    for (auto& x : s_) x->solution(n, q, t);
+  }
+  void bypass(const CTNode& b) override {
+    for (auto& x : s_) x->bypass(b);
+  }
+  void search_begin(const LLBegin& b, double t) override {
+    for (auto& x : s_) x->search_begin(b, t);
+  }
+  void pop(const LLPop& p) override {
+    for (auto& x : s_) x->pop(p);
+  }
+  void search_end(const LLEnd& e, uint64_t n, double t) override {
+    for (auto& x : s_) x->search_end(e, n, t);
+  }
+  void finish(const Solver& s, const TraceTruncation& t) override {
+    for (auto& x : s_) x->finish(s, t);
+  }
 
  private:
   std::vector<std::unique_ptr<TraceSink>> s_;
 };
 }  // namespace
 
-std::unique_ptr<TraceSink> make_tee_sink(std::vector<std::unique_ptr<TraceSink>> sinks) { return std::make_unique<TeeSink>(std::move(sinks)); }
+std::unique_ptr<TraceSink> make_tee_sink(std::vector<std::unique_ptr<TraceSink>> sinks) {
+  return std::make_unique<TeeSink>(std::move(sinks));
+}
 
 TraceRecorder::TraceRecorder(const TraceOptions& o)
     : TraceRecorder(o, o.format == TraceFormat::Chrome ? make_chrome_sink(o.path) : make_json_sink(o.path)) {}
 
-TraceRecorder::TraceRecorder(const TraceOptions& o, std::unique_ptr<TraceSink> sink) : opt_(o), sink_(std::move(sink)) {}
+TraceRecorder::TraceRecorder(const TraceOptions& o, std::unique_ptr<TraceSink> sink)
+    : opt_(o), sink_(std::move(sink)) {}
 
 double TraceRecorder::now_us() const { return solver_ ? solver_->elapsed() * 1e6 : 0; }
 
@@ -69,7 +90,8 @@ void TraceRecorder::ll_begin(const LLBegin& b) {
 }
 
 void TraceRecorder::ll_pop(const LLPop& p) {
-  if (!search_open_ || (opt_.max_pops_per_search >= 0 && pops_this_search_ >= static_cast<uint64_t>(opt_.max_pops_per_search)) ||
+  if (!search_open_ ||
+      (opt_.max_pops_per_search >= 0 && pops_this_search_ >= static_cast<uint64_t>(opt_.max_pops_per_search)) ||
       !take_event()) {
     ++trunc_.pops_dropped;
     return;

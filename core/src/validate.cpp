@@ -29,7 +29,8 @@ ValidationReport validate_solution(const Grid& g, const std::vector<int>& starts
       continue;
     }
     horizon = std::max(horizon, p.size());
-    if (p.front() != starts[i]) rep.fail(who + ": starts at " + rc(g, p.front()) + ", not at its start " + rc(g, starts[i]));
+    if (p.front() != starts[i])
+      rep.fail(who + ": starts at " + rc(g, p.front()) + ", not at its start " + rc(g, starts[i]));
     if (p.back() != goals[i]) rep.fail(who + ": ends at " + rc(g, p.back()) + ", not at its goal " + rc(g, goals[i]));
     for (size_t t = 0; t < p.size(); ++t) {
       if (p[t] < 0 || p[t] >= g.cells() || !g.free[p[t]]) {
@@ -38,7 +39,8 @@ ValidationReport validate_solution(const Grid& g, const std::vector<int>& starts
       }
       if (t > 0) {
         int dr = std::abs(g.row(p[t]) - g.row(p[t - 1])), dc = std::abs(g.col(p[t]) - g.col(p[t - 1]));
-        if (dr + dc > 1) rep.fail(who + ": jumps from " + rc(g, p[t - 1]) + " to " + rc(g, p[t]) + " at time " + std::to_string(t));
+        if (dr + dc > 1)
+          rep.fail(who + ": jumps from " + rc(g, p[t - 1]) + " to " + rc(g, p[t]) + " at time " + std::to_string(t));
       }
     }
     // cost: the time it last arrives at its goal (trailing waits at the goal are free)
@@ -53,7 +55,9 @@ ValidationReport validate_solution(const Grid& g, const std::vector<int>& starts
     std::map<int, size_t> who;
     for (size_t i = 0; i < k; ++i) {
       auto [it, fresh] = who.emplace(at(i, t), i);
-      if (!fresh) rep.fail("vertex conflict: agents " + std::to_string(it->second) + " and " + std::to_string(i) + " at " + rc(g, at(i, t)) + " at time " + std::to_string(t));
+      if (!fresh)
+        rep.fail("vertex conflict: agents " + std::to_string(it->second) + " and " + std::to_string(i) + " at " +
+                 rc(g, at(i, t)) + " at time " + std::to_string(t));
     }
     if (t == 0) continue;
     std::map<std::pair<int, int>, size_t> moves;
@@ -61,16 +65,20 @@ ValidationReport validate_solution(const Grid& g, const std::vector<int>& starts
       int u = at(i, t - 1), v = at(i, t);
       if (u == v) continue;
       auto it = moves.find({v, u});
-      if (it != moves.end()) rep.fail("swap conflict: agents " + std::to_string(it->second) + " and " + std::to_string(i) + " swap " + rc(g, u) + " and " + rc(g, v) + " at time " + std::to_string(t));
+      if (it != moves.end())
+        rep.fail("swap conflict: agents " + std::to_string(it->second) + " and " + std::to_string(i) + " swap " +
+                 rc(g, u) + " and " + rc(g, v) + " at time " + std::to_string(t));
       moves[{u, v}] = i;
     }
   }
   if (claimed_cost && *claimed_cost != rep.cost)
     rep.fail("claimed cost " + std::to_string(*claimed_cost) + " but the paths cost " + std::to_string(rep.cost));
   if (lb) {
-    if (*lb > rep.cost) rep.fail("lower bound " + std::to_string(*lb) + " exceeds the cost " + std::to_string(rep.cost));
+    if (*lb > rep.cost)
+      rep.fail("lower bound " + std::to_string(*lb) + " exceeds the cost " + std::to_string(rep.cost));
     if (w_so && static_cast<double>(rep.cost) > *w_so * static_cast<double>(*lb) + 1e-6)
-      rep.fail("cost " + std::to_string(rep.cost) + " exceeds w_so * LB = " + std::to_string(*w_so * static_cast<double>(*lb)));
+      rep.fail("cost " + std::to_string(rep.cost) +
+               " exceeds w_so * LB = " + std::to_string(*w_so * static_cast<double>(*lb)));
   }
   return rep;
 }

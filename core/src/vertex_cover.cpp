@@ -15,10 +15,12 @@ struct ExactCover {
   long budget;
   int best = 0;
 
-  ExactCover(const std::vector<std::vector<std::pair<int, int>>>& a, long b) : adj(a), x(a.size(), 0), order(a.size()), pos(a.size()), budget(b) {
+  ExactCover(const std::vector<std::vector<std::pair<int, int>>>& a, long b)
+      : adj(a), x(a.size(), 0), order(a.size()), pos(a.size()), budget(b) {
     std::iota(order.begin(), order.end(), 0);
     // ties by index: std::sort is not stable, and the budget makes the order matter
-    std::sort(order.begin(), order.end(), [&](int p, int q) { return adj[p].size() != adj[q].size() ? adj[p].size() > adj[q].size() : p < q; });
+    std::sort(order.begin(), order.end(),
+              [&](int p, int q) { return adj[p].size() != adj[q].size() ? adj[p].size() > adj[q].size() : p < q; });
     for (size_t i = 0; i < order.size(); ++i) pos[order[i]] = static_cast<int>(i);
     for (size_t v = 0; v < adj.size(); ++v)
       for (auto [u, w] : adj[v]) best += u > static_cast<int>(v) ? w : 0;  // one endpoint per edge: feasible

@@ -50,7 +50,8 @@ SolverOptions options(HighLevel hl, LowLevelKind ll, double w_so, double r, doub
   return o;
 }
 
-Instance make(const std::vector<std::string>& rows, const std::vector<std::pair<int, int>>& s, const std::vector<std::pair<int, int>>& g) {
+Instance make(const std::vector<std::string>& rows, const std::vector<std::pair<int, int>>& s,
+              const std::vector<std::pair<int, int>>& g) {
   Instance inst;
   inst.grid = grid_from_rows(rows);
   for (auto [r, c] : s) inst.starts.push_back(inst.grid.cell(r, c));
@@ -149,13 +150,14 @@ Stats solve_checked(const Instance& inst, const SolverOptions& o, bool expect_so
   Solver s(inst, o);
   s.solve();
   const Stats& st = s.stats();
-  INFO("high level " << to_string(o.high_level) << ", low level " << to_string(o.policy.kind) << ", w_so " << o.policy.w_so << ", status "
-                     << to_string(st.status));
+  INFO("high level " << to_string(o.high_level) << ", low level " << to_string(o.policy.kind) << ", w_so "
+                     << o.policy.w_so << ", status " << to_string(st.status));
   if (!expect_solved) return st;
   REQUIRE(st.status == Status::Solved);
   auto paths = to_vectors(s.solution_paths());
   const bool bounded = o.high_level != HighLevel::PP;
-  auto rep = validate_solution(inst.grid, inst.starts, inst.goals, paths, st.cost, bounded ? std::optional<int64_t>(st.lb) : std::nullopt,
+  auto rep = validate_solution(inst.grid, inst.starts, inst.goals, paths, st.cost,
+                               bounded ? std::optional<int64_t>(st.lb) : std::nullopt,
                                bounded ? std::optional<double>(s.options().policy.w_so) : std::nullopt);
   for (auto& e : rep.errors) UNSCOPED_INFO(e);
   REQUIRE(rep.ok);

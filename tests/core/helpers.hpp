@@ -27,8 +27,8 @@ weecbs::Instance make(const std::vector<std::string>& rows, const std::vector<st
 int64_t brute_force_soc(const weecbs::Instance& inst, int max_states = 3000000);
 
 // Options for a high level, low-level policy, w_so, r and w_h (the rest the solver's defaults).
-weecbs::SolverOptions options(weecbs::HighLevel hl, weecbs::LowLevelKind ll, double w_so, double r = INFINITY, double w_h = 1,
-                              double time_limit = 30);
+weecbs::SolverOptions options(weecbs::HighLevel hl, weecbs::LowLevelKind ll, double w_so, double r = INFINITY,
+                              double w_h = 1, double time_limit = 30);
 
 std::vector<std::vector<int>> to_vectors(const std::vector<weecbs::PathRef>& paths);
 // Two finished solves of one instance with the same options ran alike: solved, with the same

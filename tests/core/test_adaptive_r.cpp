@@ -43,7 +43,8 @@ TEST_CASE("adaptive r: the flag parses, prints back and rejects bad values", "[a
   CHECK_THROWS_WITH(parse_solver_flags({"--r", "adaptiv"}), "--r needs a number, 'inf' or 'adaptive', got 'adaptiv'");
   CHECK_THROWS_WITH(parse_solver_flags({"--r", "-1"}), Catch::Contains("--r must be >= 0"));
   CHECK_THROWS_WITH(parse_solver_flags({"--r", "adaptive"}), "--r adaptive needs the wf low level, got focal");
-  CHECK_THROWS_WITH(parse_solver_flags({"--low-level", "wo", "--r", "adaptive"}), "--r adaptive needs the wf low level, got wo");
+  CHECK_THROWS_WITH(parse_solver_flags({"--low-level", "wo", "--r", "adaptive"}),
+                    "--r adaptive needs the wf low level, got wo");
   CHECK_THROWS_AS(parse_solver_flags({"--r"}), UsageError);
 }
 
@@ -76,8 +77,9 @@ TEST_CASE("adaptive r: the w_so bound and valid solutions, ECBS and EECBS", "[ad
     const char* map;
     int scen, k;
   };
-  const Case cases[] = {{"random-32-32-20", 1, 60}, {"random-32-32-10", 2, 80}, {"empty-32-32", 3, 100}, {"den312d", 1, 60},
-                        {"ht_chantry", 2, 40},      {"den520d", 1, 40},         {"Paris_1_256", 3, 40}, {"empty-48-48", 4, 80}};
+  const Case cases[] = {{"random-32-32-20", 1, 60}, {"random-32-32-10", 2, 80}, {"empty-32-32", 3, 100},
+                        {"den312d", 1, 60},         {"ht_chantry", 2, 40},      {"den520d", 1, 40},
+                        {"Paris_1_256", 3, 40},     {"empty-48-48", 4, 80}};
   int n = 0;
   for (const Case& c : cases) {
     Instance inst = load_instance(testing::bench_map(c.map), testing::bench_scen(c.map, c.scen), c.k);

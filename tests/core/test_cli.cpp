@@ -40,16 +40,20 @@ const std::string S = testing::bench_scen("random-32-32-20", 1);
 TEST_CASE("cli: solve prints one result line, writes stats and paths that validate", "[cli]") {
   std::string stats = testing::temp_path("cli-stats.csv"), paths = testing::temp_path("cli-paths.txt");
   std::remove(stats.c_str());
-  Run r = cli({"-m", M, "-a", S, "-k", "40", "-t", "30", "--suboptimality", "1.5", "--stats", stats, "--paths", paths, "--quiet"});
+  Run r = cli({"-m", M, "-a", S, "-k", "40", "-t", "30", "--suboptimality", "1.5", "--stats", stats, "--paths", paths,
+               "--quiet"});
   REQUIRE(r.code == 0);
   REQUIRE_THAT(r.out, Contains("solved cost="));
   REQUIRE(std::count(r.out.begin(), r.out.end(), '\n') == 1);
-  r = cli({"--map", M, "--scen", S, "--agents", "40", "--high-level", "ecbs", "--low-level", "wf", "--r", "5", "--wh", "8", "--stats", stats, "--quiet"});
+  r = cli({"--map", M, "--scen", S, "--agents", "40", "--high-level", "ecbs", "--low-level", "wf", "--r", "5", "--wh",
+           "8", "--stats", stats, "--quiet"});
   REQUIRE(r.code == 0);
   std::string csv = slurp(stats);
   REQUIRE(std::count(csv.begin(), csv.end(), '\n') == 3);  // header + two rows
-  for (const char* col : {"map", "scen", "agents", "high_level", "low_level", "suboptimality", "r", "wh", "status", "runtime_s", "cost", "lb",
-                          "root_lb", "hl_expanded", "hl_generated", "ll_calls", "ll_expanded", "ll_generated", "bypasses", "cardinal", "semi", "non"})
+  for (const char* col : {"map",      "scen",        "agents",       "high_level", "low_level",   "suboptimality",
+                          "r",        "wh",          "status",       "runtime_s",  "cost",        "lb",
+                          "root_lb",  "hl_expanded", "hl_generated", "ll_calls",   "ll_expanded", "ll_generated",
+                          "bypasses", "cardinal",    "semi",         "non"})
     REQUIRE_THAT(csv.substr(0, csv.find('\n')), Contains(col));
   REQUIRE_THAT(csv, Contains("ecbs,wf,2,5,8") || Contains("ecbs,wf,1.2,5,8"));
   Run v = cli({"validate", "-m", M, "-a", S, "-k", "40", "--paths", paths, "--suboptimality", "1.5"});
@@ -85,7 +89,9 @@ TEST_CASE("cli: bad input and usage exit 2 with a message naming the problem", "
   const std::string bad_map = testing::write_temp("bad.map", "type octile\nheight 2\nwidth 2\nmap\n.#\n..\n");
   const std::string small_map = testing::write_temp("small.map", "type octile\nheight 2\nwidth 2\nmap\n..\n..\n");
   const std::string empty = testing::write_temp("empty.scen", "");
-  const std::string garbage = testing::write_temp("garbage.map", std::string("\x7f" "ELF\x01\x02\0\0binary", 13));
+  const std::string garbage = testing::write_temp("garbage.map", std::string("\x7f"
+                                                                             "ELF\x01\x02\0\0binary",
+                                                                             13));
   const std::string missing_agent = testing::write_temp("missing.txt", "Agent 0: (0,0)\n");
   struct Bad {
     std::vector<std::string> args;
@@ -116,7 +122,7 @@ TEST_CASE("cli: bad input and usage exit 2 with a message naming the problem", "
       {{"-m", bad_map, "-a", S, "-k", "3"}, "bad.map:5:2"},
       {{"-m", garbage, "-a", S, "-k", "3"}, "garbage.map:1"},
       {{"-m", M, "-a", empty, "-k", "3"}, "empty scen file"},
-      {{"-m", small_map, "-a", S, "-k", "3"}, "but " },
+      {{"-m", small_map, "-a", S, "-k", "3"}, "but "},
       {{"validate", "-m", M, "-a", S, "-k", "2", "--paths", missing_agent}, "no path for agent 1"},
       {{"validate", "-m", M, "-a", S, "-k", "2"}, "validate needs --paths"},
       {{"-m", M, "-a", S, "-k", "3", "--wh", "nan"}, "--wh needs a number, got 'nan'"},
@@ -126,7 +132,8 @@ TEST_CASE("cli: bad input and usage exit 2 with a message naming the problem", "
       {{"-m", M, "-a", S, "-k", "3", "--memory-limit", "0"}, "--memory-limit must be >= 1"},
       {{"-m", M, "-a", S, "-k", "3", "--node-limit", "-4"}, "--node-limit must be >= 1"},
       {{"-m", testing::temp_path(""), "-a", S, "-k", "3"}, "is a folder, not a map file"},
-      {{"-m", M, "-a", S, "-k", "3", "--stats", "/nonexistent/dir/s.csv"}, "cannot write the stats file: folder /nonexistent/dir does not exist"},
+      {{"-m", M, "-a", S, "-k", "3", "--stats", "/nonexistent/dir/s.csv"},
+       "cannot write the stats file: folder /nonexistent/dir does not exist"},
       {{"-m", M, "-a", S, "-k", "3", "--paths", testing::temp_path("")}, "is a folder, not a paths file"},
       {{"trace-info"}, "trace-info needs exactly one trace file"},
       {{"trace-info", "a.json", "b.json"}, "trace-info needs exactly one trace file"},

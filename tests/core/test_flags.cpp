@@ -23,13 +23,16 @@ std::vector<std::string> words(const std::string& s) {
 
 bool same(const SolverOptions& a, const SolverOptions& b) {
   return a.high_level == b.high_level && a.policy.kind == b.policy.kind && a.policy.w_so == b.policy.w_so &&
-         (a.policy.kind != LowLevelKind::WF || a.policy.r == b.policy.r || (std::isinf(a.policy.r) && std::isinf(b.policy.r))) &&
-         a.policy.r_adaptive == b.policy.r_adaptive && a.policy.w_h == b.policy.w_h && (a.policy.kind != LowLevelKind::WO || a.policy.lb == b.policy.lb) &&
+         (a.policy.kind != LowLevelKind::WF || a.policy.r == b.policy.r ||
+          (std::isinf(a.policy.r) && std::isinf(b.policy.r))) &&
+         a.policy.r_adaptive == b.policy.r_adaptive && a.policy.w_h == b.policy.w_h &&
+         (a.policy.kind != LowLevelKind::WO || a.policy.lb == b.policy.lb) &&
          a.target_conflicts == b.target_conflicts && a.prioritize == b.prioritize && a.bypass == b.bypass &&
          a.target_reasoning == b.target_reasoning && a.corridor_reasoning == b.corridor_reasoning &&
-         a.rectangle_reasoning == b.rectangle_reasoning && (!a.rectangle_reasoning || a.rectangle_kind == b.rectangle_kind) &&
-         a.heuristic == b.heuristic && a.seed == b.seed && a.time_limit == b.time_limit && a.clock == b.clock &&
-         a.node_limit == b.node_limit && a.memory_limit_mb == b.memory_limit_mb;
+         a.rectangle_reasoning == b.rectangle_reasoning &&
+         (!a.rectangle_reasoning || a.rectangle_kind == b.rectangle_kind) && a.heuristic == b.heuristic &&
+         a.seed == b.seed && a.time_limit == b.time_limit && a.clock == b.clock && a.node_limit == b.node_limit &&
+         a.memory_limit_mb == b.memory_limit_mb;
 }
 
 }  // namespace
@@ -51,7 +54,8 @@ TEST_CASE("flags: flags_text parses back to the same options, memory limit and c
   SolverOptions o;
   all.push_back(o);
   o.high_level = HighLevel::ECBS, o.policy.kind = LowLevelKind::WF, o.policy.w_so = 2, o.policy.r = 5, o.policy.w_h = 8;
-  o.target_conflicts = true, o.prioritize = false, o.bypass = false, o.target_reasoning = false, o.corridor_reasoning = false;
+  o.target_conflicts = true, o.prioritize = false, o.bypass = false, o.target_reasoning = false,
+  o.corridor_reasoning = false;
   o.heuristic = HeuristicKind::CG, o.seed = 7, o.time_limit = 2.5, o.node_limit = 100, o.memory_limit_mb = 512;
   o.clock = SolverClock::Cpu, o.rectangle_kind = RectangleKind::SG;
   all.push_back(o);
@@ -73,7 +77,8 @@ TEST_CASE("flags: flags_text parses back to the same options, memory limit and c
 }
 
 TEST_CASE("flags: parse_solver_flags takes values inline or next, and the CLI's messages", "[flags]") {
-  SolverFlags f = parse_solver_flags({"--rectangle=sg", "-k", "7", "--map", "m.map", "--trace-pops", "none", "--clock", "cpu"});
+  SolverFlags f =
+      parse_solver_flags({"--rectangle=sg", "-k", "7", "--map", "m.map", "--trace-pops", "none", "--clock", "cpu"});
   CHECK(f.options.rectangle_kind == RectangleKind::SG);
   CHECK(f.agents == 7);
   CHECK(f.map == "m.map");

@@ -5,8 +5,8 @@
 #include <random>
 #include <set>
 
-#include "helpers.hpp"
 #include "deadline.hpp"
+#include "helpers.hpp"
 #include "heuristic.hpp"
 #include "low_level.hpp"
 
@@ -24,7 +24,8 @@ Grid random_grid(std::mt19937& rng, int w, int h, double p_block) {
 
 // Optimal cost from s to g respecting vertex / edge constraints (times up to horizon), the
 // agent staying at g forever after arrival. Independent plain BFS over (cell, t).
-int constrained_optimum(const Grid& G, int s, int g, const std::set<std::pair<int, int>>& vc, const std::set<std::tuple<int, int, int>>& ec, int horizon) {
+int constrained_optimum(const Grid& G, int s, int g, const std::set<std::pair<int, int>>& vc,
+                        const std::set<std::tuple<int, int, int>>& ec, int horizon) {
   int last_goal_block = -1;
   for (auto [c, t] : vc)
     if (c == g) last_goal_block = std::max(last_goal_block, t);
@@ -208,8 +209,7 @@ TEST_CASE("low level: an expired deadline aborts the search", "[ll]") {
   Grid g = grid_from_rows({std::string(200, '.'), std::string(200, '.'), std::string(200, '.')});
   LL ll(g, 599);
   Deadline dl(1e-9);
-  while (!dl.expired()) {
-  }
+  while (!dl.expired()) {}
   Policy p;
   p.w_so = 1;
   ll.ct.clear();

@@ -51,10 +51,14 @@ TEST_CASE("map: the benchmark maps load", "[parse][bench]") {
 }
 
 TEST_CASE("map: errors name file, line and column", "[parse][bad]") {
-  CHECK_THAT(map_error("type octile\nheight 2\nwidth 3\nmap\n.x.\n...\n"), Contains("m.map:5:2") && Contains("unknown map character 'x'"));
-  CHECK_THAT(map_error("type octile\nheight 2\nwidth 3\nmap\n..\n...\n"), Contains("m.map:5:3") && Contains("has 2 cells"));
-  CHECK_THAT(map_error("type octile\nheight 3\nwidth 3\nmap\n...\n...\n"), Contains("m.map:7") && Contains("header says height 3"));
-  CHECK_THAT(map_error("type octile\nheight x\nwidth 3\nmap\n"), Contains("m.map:2:1") && Contains("'height' needs one integer"));
+  CHECK_THAT(map_error("type octile\nheight 2\nwidth 3\nmap\n.x.\n...\n"),
+             Contains("m.map:5:2") && Contains("unknown map character 'x'"));
+  CHECK_THAT(map_error("type octile\nheight 2\nwidth 3\nmap\n..\n...\n"),
+             Contains("m.map:5:3") && Contains("has 2 cells"));
+  CHECK_THAT(map_error("type octile\nheight 3\nwidth 3\nmap\n...\n...\n"),
+             Contains("m.map:7") && Contains("header says height 3"));
+  CHECK_THAT(map_error("type octile\nheight x\nwidth 3\nmap\n"),
+             Contains("m.map:2:1") && Contains("'height' needs one integer"));
   CHECK_THAT(map_error("type octile\nwidth 3\nmap\n...\n"), Contains("no 'height'"));
   CHECK_THAT(map_error("hello\n"), Contains("m.map:1:1") && Contains("unexpected header line"));
   CHECK_THAT(map_error(""), Contains("unexpected end of file"));
@@ -79,8 +83,8 @@ static std::string scen_error(const std::string& scen, int k) {
 }
 
 static std::string row(int sx, int sy, int gx, int gy, int w = 3, int h = 3) {
-  return "0\tp.map\t" + std::to_string(w) + "\t" + std::to_string(h) + "\t" + std::to_string(sx) + "\t" + std::to_string(sy) + "\t" +
-         std::to_string(gx) + "\t" + std::to_string(gy) + "\t1\n";
+  return "0\tp.map\t" + std::to_string(w) + "\t" + std::to_string(h) + "\t" + std::to_string(sx) + "\t" +
+         std::to_string(sy) + "\t" + std::to_string(gx) + "\t" + std::to_string(gy) + "\t1\n";
 }
 
 TEST_CASE("scen: a good scen gives the first k agents", "[parse]") {
@@ -99,18 +103,25 @@ TEST_CASE("scen: errors name the problem", "[parse][bad]") {
   CHECK_THAT(scen_error("version 1\n" + row(0, 0, 2, 2), 3), Contains("asked for 3 agents") && Contains("only 1 rows"));
   CHECK_THAT(scen_error("version 1\n" + row(0, 0, 2, 2), 0), Contains("at least 1"));
   CHECK_THAT(scen_error("versio 1\n", 1), Contains("p.scen:1:1") && Contains("must start with 'version 1'"));
-  CHECK_THAT(scen_error("version 7\n" + row(0, 0, 2, 2), 1), Contains("p.scen:1:9") && Contains("unsupported scen version '7'"));
-  CHECK_THAT(scen_error("version\n" + row(0, 0, 2, 2), 1), Contains("p.scen:1:8") && Contains("unsupported scen version ''"));
+  CHECK_THAT(scen_error("version 7\n" + row(0, 0, 2, 2), 1),
+             Contains("p.scen:1:9") && Contains("unsupported scen version '7'"));
+  CHECK_THAT(scen_error("version\n" + row(0, 0, 2, 2), 1),
+             Contains("p.scen:1:8") && Contains("unsupported scen version ''"));
   CHECK_THAT(scen_error("version 1.5\n" + row(0, 0, 2, 2), 1), Contains("unsupported scen version '1.5'"));
   CHECK_THAT(scen_error("", 1), Contains("empty scen file"));
-  CHECK_THAT(scen_error("version 1\n0\tp.map\t3\t3\t0\t0\n", 1), Contains("p.scen:2:1") && Contains("expected 9 tab-separated fields, got 6"));
+  CHECK_THAT(scen_error("version 1\n0\tp.map\t3\t3\t0\t0\n", 1),
+             Contains("p.scen:2:1") && Contains("expected 9 tab-separated fields, got 6"));
   CHECK_THAT(scen_error("version 1\n" + row(0, 0, 2, 2, 4, 3), 1), Contains("p.scen:2") && Contains("4x3"));
-  CHECK_THAT(scen_error("version 1\n" + row(1, 1, 2, 2), 1), Contains("p.scen:2") && Contains("start (row 1, col 1) is a blocked cell"));
+  CHECK_THAT(scen_error("version 1\n" + row(1, 1, 2, 2), 1),
+             Contains("p.scen:2") && Contains("start (row 1, col 1) is a blocked cell"));
   CHECK_THAT(scen_error("version 1\n" + row(0, 0, 1, 1), 1), Contains("goal (row 1, col 1) is a blocked cell"));
   CHECK_THAT(scen_error("version 1\n" + row(0, 0, 5, 2), 1), Contains("outside the map"));
-  CHECK_THAT(scen_error("version 1\n" + row(0, 0, 2, 2) + row(0, 0, 2, 0), 2), Contains("p.scen:3") && Contains("same start"));
-  CHECK_THAT(scen_error("version 1\n" + row(0, 0, 2, 2) + row(2, 0, 2, 2), 2), Contains("p.scen:3") && Contains("same goal"));
-  CHECK_THAT(scen_error("version 1\n0\tp.map\t3\t3\tx\t0\t1\t1\t1\n", 1), Contains("p.scen:2:") && Contains("start x must be an integer"));
+  CHECK_THAT(scen_error("version 1\n" + row(0, 0, 2, 2) + row(0, 0, 2, 0), 2),
+             Contains("p.scen:3") && Contains("same start"));
+  CHECK_THAT(scen_error("version 1\n" + row(0, 0, 2, 2) + row(2, 0, 2, 2), 2),
+             Contains("p.scen:3") && Contains("same goal"));
+  CHECK_THAT(scen_error("version 1\n0\tp.map\t3\t3\tx\t0\t1\t1\t1\n", 1),
+             Contains("p.scen:2:") && Contains("start x must be an integer"));
 }
 
 TEST_CASE("scen: an unreachable goal is an error naming the agent and line", "[parse][bad]") {

@@ -11,7 +11,9 @@ using testing::solve_checked;
 
 namespace {
 
-SolverOptions opts(HighLevel hl, LowLevelKind ll, double w, double r = INFINITY, double wh = 1) { return testing::options(hl, ll, w, r, wh); }
+SolverOptions opts(HighLevel hl, LowLevelKind ll, double w, double r = INFINITY, double wh = 1) {
+  return testing::options(hl, ll, w, r, wh);
+}
 
 std::vector<SolverOptions> every_setting(double w) {
   std::vector<SolverOptions> out;
@@ -101,11 +103,12 @@ TEST_CASE("every high level x low-level policy on benchmark instances", "[bench]
     const char* map;
     int scen, k;
   };
-  const Case cases[] = {{"random-32-32-20", 1, 30}, {"random-32-32-20", 2, 40}, {"random-32-32-20", 3, 50}, {"random-32-32-10", 1, 40},
-                        {"random-32-32-10", 4, 60}, {"empty-32-32", 1, 50},     {"empty-32-32", 2, 80},     {"empty-48-48", 1, 60},
-                        {"den312d", 1, 40},         {"den312d", 3, 60},         {"ht_chantry", 1, 30},      {"ht_chantry", 2, 40},
-                        {"den520d", 1, 30},         {"den520d", 2, 20},         {"Paris_1_256", 1, 30},     {"Paris_1_256", 3, 20},
-                        {"random-32-32-20", 5, 20}, {"empty-48-48", 2, 40},     {"den312d", 5, 30},         {"random-32-32-10", 7, 30}};
+  const Case cases[] = {
+      {"random-32-32-20", 1, 30}, {"random-32-32-20", 2, 40}, {"random-32-32-20", 3, 50}, {"random-32-32-10", 1, 40},
+      {"random-32-32-10", 4, 60}, {"empty-32-32", 1, 50},     {"empty-32-32", 2, 80},     {"empty-48-48", 1, 60},
+      {"den312d", 1, 40},         {"den312d", 3, 60},         {"ht_chantry", 1, 30},      {"ht_chantry", 2, 40},
+      {"den520d", 1, 30},         {"den520d", 2, 20},         {"Paris_1_256", 1, 30},     {"Paris_1_256", 3, 20},
+      {"random-32-32-20", 5, 20}, {"empty-48-48", 2, 40},     {"den312d", 5, 30},         {"random-32-32-10", 7, 30}};
   int n = 0;
   for (const Case& c : cases) {
     Instance inst = load_instance(testing::bench_map(c.map), testing::bench_scen(c.map, c.scen), c.k);
@@ -132,7 +135,8 @@ TEST_CASE("improvements can be switched off and the bound still holds", "[bench]
 
 TEST_CASE("determinism: the same seed gives identical runs", "[determinism]") {
   Instance inst = load_instance(testing::bench_map("den312d"), testing::bench_scen("den312d", 2), 80);
-  for (const SolverOptions& base : {opts(HighLevel::EECBS, LowLevelKind::Focal, 1.5), opts(HighLevel::ECBS, LowLevelKind::WF, 2, 5, 8)}) {
+  for (const SolverOptions& base :
+       {opts(HighLevel::EECBS, LowLevelKind::Focal, 1.5), opts(HighLevel::ECBS, LowLevelKind::WF, 2, 5, 8)}) {
     SolverOptions o = base;
     o.seed = 42;
     Solver a(inst, o), b(inst, o);
@@ -199,10 +203,8 @@ TEST_CASE("stepping the solver gives the same run as solve(), cancel stops it", 
   Solver c(inst, opts(HighLevel::EECBS, LowLevelKind::Focal, 1.01));
   c.set_cancel_flag(&cancel);
   c.begin();
-  for (int i = 0; i < 50 && c.step(); ++i) {
-  }
+  for (int i = 0; i < 50 && c.step(); ++i) {}
   cancel = true;
-  while (c.step()) {
-  }
+  while (c.step()) {}
   REQUIRE(c.stats().status == Status::Cancelled);
 }

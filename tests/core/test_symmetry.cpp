@@ -42,9 +42,9 @@ bool well_formed(const Instance& inst) {  // random draws may put two agents on 
 }  // namespace
 
 TEST_CASE("vertex cover: exact on small graphs, a lower bound on large ones", "[heuristic]") {
-  REQUIRE(min_weighted_vertex_cover(3, {{0, 1, 1}, {1, 2, 1}, {0, 2, 1}}) == 2);  // triangle
-  REQUIRE(min_weighted_vertex_cover(3, {{0, 1, 2}, {1, 2, 3}}) == 3);             // x_1 = 3
-  REQUIRE(min_weighted_vertex_cover(4, {{0, 1, 2}, {2, 3, 5}}) == 7);             // two components
+  REQUIRE(min_weighted_vertex_cover(3, {{0, 1, 1}, {1, 2, 1}, {0, 2, 1}}) == 2);             // triangle
+  REQUIRE(min_weighted_vertex_cover(3, {{0, 1, 2}, {1, 2, 3}}) == 3);                        // x_1 = 3
+  REQUIRE(min_weighted_vertex_cover(4, {{0, 1, 2}, {2, 3, 5}}) == 7);                        // two components
   REQUIRE(min_weighted_vertex_cover(5, {{0, 1, 1}, {0, 2, 1}, {0, 3, 1}, {0, 4, 1}}) == 1);  // a star
   REQUIRE(min_weighted_vertex_cover(4, {{0, 1, 2}, {1, 2, 2}, {2, 3, 2}, {3, 0, 2}}) == 4);  // a 4-cycle
   REQUIRE(min_weighted_vertex_cover(2, {}) == 0);
@@ -108,7 +108,8 @@ TEST_CASE("corridor reasoning: one split instead of many, same optimum", "[corri
   REQUIRE(with.corridor_splits >= 1);
   REQUIRE(with.hl_expanded * 10 < without.hl_expanded);
   // with a bypass around the corridor the range constraints must keep it allowed
-  Instance bypass = make({"..@@@@@@@..", "...........", "..@@@@@@@..", "..........."}, {{1, 0}, {1, 10}}, {{1, 10}, {1, 0}});
+  Instance bypass =
+      make({"..@@@@@@@..", "...........", "..@@@@@@@..", "..........."}, {{1, 0}, {1, 10}}, {{1, 10}, {1, 0}});
   const int64_t opt2 = testing::brute_force_soc(bypass, 6000000);
   REQUIRE(solve_checked(bypass, cbs(HeuristicKind::Zero, true)).cost == opt2);
   for (HighLevel hl : {HighLevel::ECBS, HighLevel::EECBS}) {
@@ -228,11 +229,13 @@ TEST_CASE("rectangle reasoning RM keeps CBS optimal on random grids with obstacl
   REQUIRE(fired_sg < fired_rm);  // RM finds rectangles SG cannot
 }
 
-TEST_CASE("rectangle reasoning RM: rectangles an agent could enter early or through the wrong edge are refused", "[rectangle]") {
+TEST_CASE("rectangle reasoning RM: rectangles an agent could enter early or through the wrong edge are refused",
+          "[rectangle]") {
   // Found by long runs of the random test above with one check switched off: without "no
   // cell of R ahead of the clock" CBS returned cost 15 on the first, without "not on time
   // just outside R's entry edges" 9 on the second.
-  Instance early = make({".......", "....@@.", "......@", "@.....@", "@.@....", ".....@."}, {{5, 0}, {0, 3}}, {{5, 6}, {5, 4}});
+  Instance early =
+      make({".......", "....@@.", "......@", "@.....@", "@.@....", ".....@."}, {{5, 0}, {0, 3}}, {{5, 6}, {5, 4}});
   Stats st = solve_checked(early, cbs(HeuristicKind::Zero));
   REQUIRE(st.cost == 14);
   REQUIRE(st.cost == testing::brute_force_soc(early));

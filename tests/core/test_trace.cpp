@@ -4,8 +4,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "helpers.hpp"
 #include <nlohmann/json.hpp>
+#include "helpers.hpp"
 
 #include "weecbs/trace.hpp"
 
@@ -21,7 +21,8 @@ struct Traced {
   TraceData file;
 };
 
-Traced run_traced(const Instance& inst, const SolverOptions& o, const std::string& name, long long pops = -1, long long max_events = -1) {
+Traced run_traced(const Instance& inst, const SolverOptions& o, const std::string& name, long long pops = -1,
+                  long long max_events = -1) {
   Traced t;
   TraceOptions to;
   to.path = testing::temp_path(name);
@@ -227,7 +228,8 @@ TEST_CASE("trace: malformed and truncated traces give clear errors", "[trace][ba
 TEST_CASE("trace: a run that stopped while planning the root still loads", "[trace][bad]") {
   // Prioritized planning on the corridor swap: the second agent has no path, so the run
   // ends (no_solution) before the root node is complete and recorded.
-  Instance inst = load_instance(testing::source_path("maps/corridor-swap.map"), testing::source_path("maps/corridor-swap.scen"), 2);
+  Instance inst =
+      load_instance(testing::source_path("maps/corridor-swap.map"), testing::source_path("maps/corridor-swap.scen"), 2);
   SolverOptions o;
   o.high_level = HighLevel::PP;
   Traced t = run_traced(inst, o, "pp-fail.json");
@@ -249,7 +251,8 @@ TEST_CASE("trace: wrong JSON types and out-of-range numbers are errors, not cast
     REQUIRE(p != std::string::npos);
     return read_error(s.replace(p, from.size(), to));
   };
-  CHECK_THAT(with("\"width\":7", "\"width\":7.5"), Contains("instance") && Contains("\"width\" has the wrong type or is out of range: 7.5"));
+  CHECK_THAT(with("\"width\":7", "\"width\":7.5"),
+             Contains("instance") && Contains("\"width\" has the wrong type or is out of range: 7.5"));
   CHECK_THAT(with("\"width\":7", "\"width\":1e300"), Contains("\"width\" has the wrong type or is out of range"));
   CHECK_THAT(with("\"width\":7", "\"width\":99999999999"), Contains("\"width\" has the wrong type or is out of range"));
   CHECK_THAT(with("\"seed\":0", "\"seed\":-1"), Contains("params") && Contains("\"seed\""));
@@ -257,12 +260,17 @@ TEST_CASE("trace: wrong JSON types and out-of-range numbers are errors, not cast
   CHECK_THAT(with("\"cell\":[7,", "\"cell\":[7e99,"), Contains("event 1: pops: column 'cell' needs 32-bit integers"));
   CHECK_THAT(with("\"n\":7,", "\"n\":-7,"), Contains("pops: 'n' must be a count"));
   CHECK_THAT(with("\"pops\":[{", "\"pops\":{\"a\":[{"), Contains("\"pops\" must be an array of chunks"));
-  CHECK_THAT(with("\"id\":0,\"node\":0", "\"id\":99999999,\"node\":0"), Contains("bad CT node id 99999999"));  // no 10 GB allocation
-  CHECK_THAT(with("\"format\":\"weecbs-trace\"", "\"format\":[[[[[[[[[[]]]]]]]]]]"), Contains("not a weecbs trace (format is array)"));
-  CHECK_THAT(with("\"events\":[", "\"instance\":{},\"events\":["), Contains("\"instance\" appears twice at the top level"));
+  CHECK_THAT(with("\"id\":0,\"node\":0", "\"id\":99999999,\"node\":0"),
+             Contains("bad CT node id 99999999"));  // no 10 GB allocation
+  CHECK_THAT(with("\"format\":\"weecbs-trace\"", "\"format\":[[[[[[[[[[]]]]]]]]]]"),
+             Contains("not a weecbs trace (format is array)"));
+  CHECK_THAT(with("\"events\":[", "\"instance\":{},\"events\":["),
+             Contains("\"instance\" appears twice at the top level"));
   // the reader's pop ranges come from the file's "pops" only: keys that look internal are ignored
-  const TraceData d = read_trace_string(good.substr(0, good.find("\"e\":\"search\"")) + "\"__pop_begin\":5000000,\"__pop_end\":5000009," +
-                                            good.substr(good.find("\"e\":\"search\"")), "t.json");
+  const TraceData d = read_trace_string(good.substr(0, good.find("\"e\":\"search\"")) +
+                                            "\"__pop_begin\":5000000,\"__pop_end\":5000009," +
+                                            good.substr(good.find("\"e\":\"search\"")),
+                                        "t.json");
   for (int s = 0; s < static_cast<int>(d.searches.size()); ++s)
     REQUIRE(d.pops_of(s).begin + d.pops_of(s).count <= d.pops.size());
 }

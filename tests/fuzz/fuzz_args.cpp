@@ -16,8 +16,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string cur;
   for (size_t i = 0; i < size; ++i) {
     const char ch = static_cast<char>(data[i]);
-    if (ch == '\n') argv.push_back(cur), cur.clear();
-    else cur.push_back(ch);
+    if (ch == '\n')
+      argv.push_back(cur), cur.clear();
+    else
+      cur.push_back(ch);
   }
   if (!cur.empty()) argv.push_back(cur);
   try {

@@ -11,7 +11,8 @@
 #include "weecbs/validate.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static const weecbs::Grid g = weecbs::grid_from_rows({"........", ".@@..@..", ".@...@..", "....@@@.", "@@......", "..@....."}, "fuzz.map");
+  static const weecbs::Grid g =
+      weecbs::grid_from_rows({"........", ".@@..@..", ".@...@..", "....@@@.", "@@......", "..@....."}, "fuzz.map");
   if (size == 0) return 0;
   const int k = 1 + data[0] % 4;
   // agents i: start (0, i) -> goal (5, 7 - i)

@@ -11,13 +11,8 @@
 namespace {
 
 const weecbs::Grid& fixed_map() {
-  static const weecbs::Grid g = weecbs::grid_from_rows({"........",
-                                                        ".@@..@..",
-                                                        ".@...@..",
-                                                        "....@@@.",
-                                                        "@@......",
-                                                        "..@....."},
-                                                       "fuzz.map");
+  static const weecbs::Grid g =
+      weecbs::grid_from_rows({"........", ".@@..@..", ".@...@..", "....@@@.", "@@......", "..@....."}, "fuzz.map");
   return g;
 }
 

@@ -42,7 +42,8 @@ void check(const TraceData& d) {
       FUZZ_CHECK(x.agent >= 0 && x.agent < d.agents());
       check_path(d, x.path);
     }
-    if (n.has_split) FUZZ_CHECK(n.split.a1 >= 0 && n.split.a1 < d.agents() && n.split.a2 >= 0 && n.split.a2 < d.agents());
+    if (n.has_split)
+      FUZZ_CHECK(n.split.a1 >= 0 && n.split.a1 < d.agents() && n.split.a2 >= 0 && n.split.a2 < d.agents());
   }
   for (size_t i = 0; i < n_search; ++i) {
     const weecbs::TraceSearch& s = d.searches[i];
@@ -66,7 +67,8 @@ void check(const TraceData& d) {
     FUZZ_CHECK(static_cast<int>(paths.size()) == d.agents());
     FUZZ_CHECK(static_cast<int>(d.lbs_at(id).size()) == d.agents());
     (void)d.constraints_at(id);
-    for (const weecbs::Conflict& c : d.conflicts_at(id)) FUZZ_CHECK(c.a1 >= 0 && c.a1 < d.agents() && c.a2 >= 0 && c.a2 < d.agents());
+    for (const weecbs::Conflict& c : d.conflicts_at(id))
+      FUZZ_CHECK(c.a1 >= 0 && c.a1 < d.agents() && c.a2 >= 0 && c.a2 < d.agents());
   }
   (void)d.bytes();
 }

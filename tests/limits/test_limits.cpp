@@ -31,7 +31,8 @@ SolverOptions options(const Config& c, double limit) { return testing::options(c
 const Instance& big(const std::string& map) {  // loaded once per map: reading files is not timed
   static std::map<std::string, Instance> cache;
   auto it = cache.find(map);
-  if (it == cache.end()) it = cache.emplace(map, load_instance(testing::bench_map(map), testing::bench_scen(map, 1), 1000)).first;
+  if (it == cache.end())
+    it = cache.emplace(map, load_instance(testing::bench_map(map), testing::bench_scen(map, 1), 1000)).first;
   return it->second;
 }
 
@@ -64,7 +65,8 @@ TEST_CASE("time limit holds within 0.2 s on the biggest maps with 1000 agents", 
     const char* map;
     double limit;
   };
-  const Run runs[] = {{"Paris_1_256", 1}, {"den520d", 1}, {"Paris_1_256", 2}, {"den520d", 2}, {"Paris_1_256", 0.5}, {"den520d", 0.5}};
+  const Run runs[] = {{"Paris_1_256", 1}, {"den520d", 1},       {"Paris_1_256", 2},
+                      {"den520d", 2},     {"Paris_1_256", 0.5}, {"den520d", 0.5}};
   double worst = -1;
   for (const Run& run : runs) {
     const Instance& inst = big(run.map);
@@ -76,8 +78,11 @@ TEST_CASE("time limit holds within 0.2 s on the biggest maps with 1000 agents", 
       const Status st = s.solve();
       const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
       const Stats& x = s.stats();
-      std::printf("time limit: %-12s k=1000 %-22s limit=%.1fs status=%-8s runtime_s=%.3f wall=%.3f over=%+.3f preprocess_s=%.3f ll_calls=%lld\n",
-                  run.map, c.name, run.limit, to_string(st), x.runtime_s, wall, wall - run.limit, x.preprocess_s, static_cast<long long>(x.ll_calls));
+      std::printf(
+          "time limit: %-12s k=1000 %-22s limit=%.1fs status=%-8s runtime_s=%.3f wall=%.3f over=%+.3f "
+          "preprocess_s=%.3f ll_calls=%lld\n",
+          run.map, c.name, run.limit, to_string(st), x.runtime_s, wall, wall - run.limit, x.preprocess_s,
+          static_cast<long long>(x.ll_calls));
       worst = std::max(worst, wall - run.limit);
       INFO(run.map << " " << c.name << " limit " << run.limit << ": runtime_s " << x.runtime_s << ", wall " << wall);
       CHECK((st == Status::Timeout || st == Status::Solved));
@@ -99,9 +104,11 @@ TEST_CASE("node limit: the run stops with status node_limit right after N genera
       o.time_limit = 60;
       Solver s(inst, o);
       const Status st = s.solve();
-      INFO(to_string(hl) << " node_limit " << n << ": status " << to_string(st) << ", generated " << s.stats().hl_generated);
-      std::printf("node limit: %-5s --node-limit %-3lld status=%-10s hl_generated=%lld hl_expanded=%lld\n", to_string(hl), static_cast<long long>(n),
-                  to_string(st), static_cast<long long>(s.stats().hl_generated), static_cast<long long>(s.stats().hl_expanded));
+      INFO(to_string(hl) << " node_limit " << n << ": status " << to_string(st) << ", generated "
+                         << s.stats().hl_generated);
+      std::printf("node limit: %-5s --node-limit %-3lld status=%-10s hl_generated=%lld hl_expanded=%lld\n",
+                  to_string(hl), static_cast<long long>(n), to_string(st),
+                  static_cast<long long>(s.stats().hl_generated), static_cast<long long>(s.stats().hl_expanded));
       if (st == Status::Solved) {
         CHECK(s.stats().hl_generated <= n + 2);
         continue;
@@ -147,14 +154,20 @@ TEST_CASE("memory limit: the memory in use stays near the limit", "[limits]") {
   const size_t heap0 = heap_in_use(), rss0 = resident_bytes();
   size_t heap = heap0, rss = rss0;
   Solver s(inst, o);
-  s.set_progress([&](const Solver&) { heap = std::max(heap, heap_in_use()), rss = std::max(rss, resident_bytes()); }, 0.01);
+  s.set_progress([&](const Solver&) { heap = std::max(heap, heap_in_use()), rss = std::max(rss, resident_bytes()); },
+                 0.01);
   const Status st = s.solve();
   heap = std::max(heap, heap_in_use()), rss = std::max(rss, resident_bytes());
-  const double heap_mb = static_cast<double>(heap - heap0) / (1 << 20), rss_mb = static_cast<double>(rss - rss0) / (1 << 20);
+  const double heap_mb = static_cast<double>(heap - heap0) / (1 << 20),
+               rss_mb = static_cast<double>(rss - rss0) / (1 << 20);
   const double used_mb = std::max(heap_mb, rss_mb);
-  std::printf("memory limit: --memory-limit %lld: status=%s runtime %.2f s, heap +%.1f MB, resident +%.1f MB, solver's estimate %.1f MB\n",
-              static_cast<long long>(mb), to_string(st), s.stats().runtime_s, heap_mb, rss_mb, static_cast<double>(s.memory_bytes()) / (1 << 20));
-  INFO("--memory-limit " << mb << ": status " << to_string(st) << ", heap +" << heap_mb << " MB, resident +" << rss_mb << " MB");
+  std::printf(
+      "memory limit: --memory-limit %lld: status=%s runtime %.2f s, heap +%.1f MB, resident +%.1f MB, solver's "
+      "estimate %.1f MB\n",
+      static_cast<long long>(mb), to_string(st), s.stats().runtime_s, heap_mb, rss_mb,
+      static_cast<double>(s.memory_bytes()) / (1 << 20));
+  INFO("--memory-limit " << mb << ": status " << to_string(st) << ", heap +" << heap_mb << " MB, resident +" << rss_mb
+                         << " MB");
   CHECK((st == Status::Memory || used_mb <= static_cast<double>(mb)));
   CHECK(used_mb <= static_cast<double>(mb) * 1.25 + 4);
 }

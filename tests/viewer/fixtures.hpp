@@ -62,8 +62,7 @@ inline std::unique_ptr<weecbs::viewer::Run> solve(const std::string& name, const
   static int counter = 0;
   req.json_path = "viewer-test-" + name + "-" + std::to_string(++counter) + ".trace.json";
   SolveJob job(std::move(req));
-  while (job.step()) {
-  }
+  while (job.step()) {}
   return job.take_run();
 }
 

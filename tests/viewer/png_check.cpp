@@ -38,7 +38,8 @@ static int differ(const char* a, const char* b, double min_percent) {
 }
 
 int main(int argc, char** argv) {
-  if (argc >= 4 && std::string(argv[1]) == "--differ") return differ(argv[2], argv[3], argc >= 5 ? std::atof(argv[4]) : 0.05);
+  if (argc >= 4 && std::string(argv[1]) == "--differ")
+    return differ(argv[2], argv[3], argc >= 5 ? std::atof(argv[4]) : 0.05);
   if (argc != 2 && argc != 4) {
     std::fprintf(stderr, "usage: weecbs-png-check FILE [MIN_WIDTH MIN_HEIGHT]\n");
     return 2;
@@ -61,8 +62,7 @@ int main(int argc, char** argv) {
   long background = 0;
   for (const auto& [colour, c] : counts) background = c > background ? c : background;
   const double drawn = total ? 1.0 - static_cast<double>(background) / static_cast<double>(total) : 0;
-  std::printf("png-check: %s %dx%d, %zu colours, %.1f%% not background\n", argv[1], w, h,
-              counts.size(), drawn * 100.0);
+  std::printf("png-check: %s %dx%d, %zu colours, %.1f%% not background\n", argv[1], w, h, counts.size(), drawn * 100.0);
   if (w < min_w || h < min_h) {
     std::fprintf(stderr, "png-check: smaller than %dx%d\n", min_w, min_h);
     return 1;

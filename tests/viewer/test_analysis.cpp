@@ -40,8 +40,7 @@ SweepRequest small_sweep() {
 
 TEST_CASE("sweep: every setting solves once, in order, with its r and w_h", "[sweep]") {
   SweepJob job(small_sweep());
-  while (job.step()) {
-  }
+  while (job.step()) {}
   const auto rows = job.rows();
   REQUIRE(rows.size() == 1 + 3 * 2 + 2);  // the baseline, then r x w_h, then adaptive per w_h
   CHECK(rows[0].setting.kind == LowLevelKind::Focal);
@@ -117,7 +116,8 @@ TEST_CASE("sweep: from the command line the app sweeps the first run and exports
   CHECK(s.analysis.sweep.rows[1].stats.hl_generated == 1);
   CHECK(s.analysis.sweep.rows[3].stats.hl_generated > 10);
   REQUIRE(th.saved.count("viewer-test.sweep.csv") == 1);
-  CHECK(std::count(th.saved["viewer-test.sweep.csv"].begin(), th.saved["viewer-test.sweep.csv"].end(), '\n') == 6);  // the header and the 5 rows
+  CHECK(std::count(th.saved["viewer-test.sweep.csv"].begin(), th.saved["viewer-test.sweep.csv"].end(), '\n') ==
+        6);  // the header and the 5 rows
   CHECK(app.state_json().find("\"label\":\"r=0\"") != std::string::npos);
   std::string png;
   h.frame([&] {
@@ -209,7 +209,7 @@ TEST_CASE("compare: two runs align by branch constraints, selection is linked", 
   // linked selection: a node picked in A selects its match (or its nearest matched ancestor's) in B
   CompareUi ui;
   build_comparison(*a, *b, ui.cmp);
-  select_node(*a, 0);  // runs open at their solution: start elsewhere so picking it is a change
+  select_node(*a, 0);        // runs open at their solution: start elsewhere so picking it is a change
   link_compare(ui, *a, *b);  // first call: remembers both cursors
   const int deep = a->data->solution_node;
   select_node(*a, deep);

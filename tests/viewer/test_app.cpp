@@ -51,7 +51,10 @@ TEST_CASE("app: a bundled scen solves with its first preset and selects the solu
 TEST_CASE("app: solver flags on the command line solve like weecbs, --select-node and --time apply", "[app]") {
   TestHost th;
   Options o = scripted();
-  o.solver_flags = {"--map", fixtures::map_path("cardinal-cross"), "--scen", fixtures::scen_path("cardinal-cross"), "--agents", "2", "--high-level", "cbs"};
+  o.solver_flags = {"--map",        fixtures::map_path("cardinal-cross"),
+                    "--scen",       fixtures::scen_path("cardinal-cross"),
+                    "--agents",     "2",
+                    "--high-level", "cbs"};
   o.select_node = 0;
   o.time = 2.5;
   App app(o, th.host());
@@ -89,7 +92,8 @@ TEST_CASE("app: a map then its scen (as the web page uploads them)", "[app]") {
   TestHost th;
   App app(scripted(), th.host());
   REQUIRE(std::system("rm -rf viewer-upload && mkdir viewer-upload") == 0);
-  std::ifstream m(fixtures::map_path("corridor-swap"), std::ios::binary), s(fixtures::scen_path("corridor-swap"), std::ios::binary);
+  std::ifstream m(fixtures::map_path("corridor-swap"), std::ios::binary),
+      s(fixtures::scen_path("corridor-swap"), std::ios::binary);
   std::string mt((std::istreambuf_iterator<char>(m)), {}), st((std::istreambuf_iterator<char>(s)), {});
   write("viewer-upload/corridor-swap.map", mt);
   write("viewer-upload/corridor-swap.scen", st);

@@ -58,7 +58,8 @@ TEST_CASE("breakpoints: each kind hits exactly what a scan of the trace finds", 
     const auto hits = find_hits(*run, {b});
     CHECK(static_cast<int>(hits.size()) == want);
     REQUIRE(want > 0);
-    for (const BreakHit& h : hits) CHECK(h.pop == std::min<int64_t>(200, static_cast<int64_t>(d.searches[h.index].pop_count) - 1));
+    for (const BreakHit& h : hits)
+      CHECK(h.pop == std::min<int64_t>(200, static_cast<int64_t>(d.searches[h.index].pop_count) - 1));
   }
   SECTION("a split on a conflict type, cost rises, chosen from a queue") {
     Breakpoint target = bp(BreakKind::ConflictSplit);
@@ -124,8 +125,7 @@ TEST_CASE("breakpoints: a solve run until a breakpoint pauses at each hit and en
   };
   Breakpoint cost = bp(BreakKind::CostRises);
   SolveJob plain(request({}));
-  while (plain.step()) {
-  }
+  while (plain.step()) {}
   auto want_run = plain.take_run();
   REQUIRE(want_run);
   std::vector<BreakHit> want;  // the solution's choice ends the solve: nothing to pause at
@@ -136,8 +136,7 @@ TEST_CASE("breakpoints: a solve run until a breakpoint pauses at each hit and en
   SolveJob job(request({cost}));
   std::vector<BreakHit> got;
   while (true) {
-    while (job.step()) {
-    }
+    while (job.step()) {}
     if (!job.paused()) break;
     got.push_back(job.hit());
     // the snapshot is a consistent partial run with the cursor's target in it

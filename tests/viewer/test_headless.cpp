@@ -21,9 +21,7 @@ TEST_CASE("headless: a frame runs and produces draw data", "[headless]") {
   CHECK(h.frames() == 2);
 }
 
-TEST_CASE("headless: 32-bit draw indices, as on the web", "[headless]") {
-  STATIC_REQUIRE(sizeof(ImDrawIdx) == 4);
-}
+TEST_CASE("headless: 32-bit draw indices, as on the web", "[headless]") { STATIC_REQUIRE(sizeof(ImDrawIdx) == 4); }
 
 TEST_CASE("headless: a click via MousePos/MouseDown presses a button", "[headless]") {
   Headless h;

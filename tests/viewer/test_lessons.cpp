@@ -3,9 +3,9 @@
 // go wrong when the solver changes), every question's answer exists in the run it shows;
 // the schema's errors name the file and the field; progress, links, questions and keys.
 #include "app.hpp"
+#include "app_fixtures.hpp"
 #include "app_lessons.hpp"
 #include "app_link.hpp"
-#include "app_fixtures.hpp"
 #include "fixtures.hpp"
 #include "model/lesson.hpp"
 #include "options.hpp"
@@ -28,7 +28,6 @@ using fixtures::scripted;
 using fixtures::TestHost;
 
 namespace {
-
 
 // ImGui 1.86: a key is io.KeysDown[io.KeyMap[key]] (the SDL backend maps scancodes; here a free slot)
 void press(Headless& h, ImGuiKey key, const std::function<void()>& draw) {
@@ -73,7 +72,8 @@ TEST_CASE("lessons: the course loads: at least 9 lessons of 5 to 15 steps, all p
   CHECK(list.rfind("cbs-basics\tMAPF and CBS\t", 0) == 0);
 }
 
-TEST_CASE("lessons: every step of every lesson applies, its expectations hold, its question's answer is in its run", "[lessons]") {
+TEST_CASE("lessons: every step of every lesson applies, its expectations hold, its question's answer is in its run",
+          "[lessons]") {
   TestHost th;
   App app(scripted(), th.host());
   const LessonUi& L = app.state().lessons;
@@ -87,7 +87,8 @@ TEST_CASE("lessons: every step of every lesson applies, its expectations hold, i
       REQUIRE(open_lesson_step(app, static_cast<int>(li), static_cast<int>(si)));
       CHECK_FALSE(L.pending);
       CHECK(app.state().error.empty());
-      CHECK(L.step_error == "");  // (== shows the text) the step's node / search / cells exist and every expectation holds
+      CHECK(L.step_error ==
+            "");  // (== shows the text) the step's node / search / cells exist and every expectation holds
       Run* run = app.active_run();
       REQUIRE(run);
       REQUIRE(run->data->finished);
@@ -95,7 +96,8 @@ TEST_CASE("lessons: every step of every lesson applies, its expectations hold, i
       if (run->data->result.status == Status::Solved && run->valid_node(run->data->solution_node)) {
         std::vector<std::vector<int>> paths;
         for (auto p : run->data->paths_at(run->data->solution_node)) paths.emplace_back(p.begin(), p.end());
-        const ValidationReport v = validate_solution(run->data->grid, run->data->starts, run->data->goals, paths, run->data->result.stats.cost);
+        const ValidationReport v = validate_solution(run->data->grid, run->data->starts, run->data->goals, paths,
+                                                     run->data->result.stats.cost);
         CHECK(v.ok);
       }
       if (!s.expect.empty()) {
@@ -128,18 +130,27 @@ TEST_CASE("lessons: schema errors name the file and the field", "[lessons]") {
   CHECK(l.steps.size() == 5);
   CHECK(parse_error("{\"id\":\"t\",\n\"title\":}").find("x.json: parse error at line 2") != std::string::npos);
   CHECK(parse_error(one_lesson(ok_step)).find("5 to 15 steps") != std::string::npos);
-  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instanse\":\"r-loop\"}"))).find("x.json: steps[0].instanse: unknown field") != std::string::npos);
-  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\"}"))).find("steps[0].instance: the first step must name an instance") != std::string::npos);
-  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\",\"question\":{\"kind\":\"choice\",\"prompt\":\"p\",\"choices\":[\"x\",\"y\"],"
+  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instanse\":\"r-loop\"}")))
+            .find("x.json: steps[0].instanse: unknown field") != std::string::npos);
+  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\"}")))
+            .find("steps[0].instance: the first step must name an instance") != std::string::npos);
+  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\",\"question\":{\"kind\":"
+                                    "\"choice\",\"prompt\":\"p\",\"choices\":[\"x\",\"y\"],"
                                     "\"answer\":2,\"explain\":\"e\"}}")))
             .find("steps[0].question.answer: must be the index") != std::string::npos);
-  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\",\"question\":{\"kind\":\"cell\",\"prompt\":\"p\",\"answer\":3,\"explain\":\"e\"}}")))
+  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\",\"question\":{\"kind\":"
+                                    "\"cell\",\"prompt\":\"p\",\"answer\":3,\"explain\":\"e\"}}")))
             .find("steps[0].question.answer: must be [row, col]") != std::string::npos);
-  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\",\"expect\":{\"stats\":{\"hl_expandd\":1}}}")))
+  CHECK(parse_error(
+            one_lesson(five(
+                "{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\",\"expect\":{\"stats\":{\"hl_expandd\":1}}}")))
             .find("steps[0].expect.stats.hl_expandd: not a Stats field") != std::string::npos);
-  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"see [x](step:9)\",\"instance\":\"r-loop\"}"))).find("link 'step:9': no such step") != std::string::npos);
-  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\",\"panel\":\"tree\"}"))).find("steps[0].panel: 'tree' is not one of") != std::string::npos);
-  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\",\"agents\":[0,\"x\"]}"))).find("steps[0].agents: must be an array of agent numbers") != std::string::npos);
+  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"see [x](step:9)\",\"instance\":\"r-loop\"}")))
+            .find("link 'step:9': no such step") != std::string::npos);
+  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\",\"panel\":\"tree\"}")))
+            .find("steps[0].panel: 'tree' is not one of") != std::string::npos);
+  CHECK(parse_error(one_lesson(five("{\"title\":\"a\",\"text\":\"b\",\"instance\":\"r-loop\",\"agents\":[0,\"x\"]}")))
+            .find("steps[0].agents: must be an array of agent numbers") != std::string::npos);
   CHECK(parse_error("{\"id\":\"Bad Id\",\"title\":\"T\",\"steps\":[]}").find("lesson.id") != std::string::npos);
 }
 
@@ -163,7 +174,8 @@ TEST_CASE("lessons: markup tokens and link targets", "[lessons]") {
   const auto t = parse_markup("A **bold move** and `--r inf`, see [step two](step:2).\nNext");
   std::vector<std::string> words;
   for (const auto& x : t) words.push_back(x.kind == MarkupToken::Break ? "|" : x.text);
-  CHECK(words == std::vector<std::string>{"A", "bold", "move", "and", "--r", "inf", ",", "see", "step", "two", ".", "|", "Next"});
+  CHECK(words == std::vector<std::string>{"A", "bold", "move", "and", "--r", "inf", ",", "see", "step", "two", ".", "|",
+                                          "Next"});
   CHECK(t[1].kind == MarkupToken::Bold);
   CHECK(t[4].kind == MarkupToken::Code);
   CHECK(t[8].kind == MarkupToken::Link);
@@ -291,7 +303,8 @@ TEST_CASE("lessons: the panel: Next, a choice, a cell and a node clicked, Page D
   CHECK(L.attempts == 1);
   CHECK_FALSE(L.correct);
   CHECK(L.attempt_text == "cell (3,1)");
-  h.click(lr.map.pz.to_screen(probes().at("map_canvas").min, 3.5f, 3.3f), draw);  // the centre (3,3), off the agents' middle
+  h.click(lr.map.pz.to_screen(probes().at("map_canvas").min, 3.5f, 3.3f),
+          draw);  // the centre (3,3), off the agents' middle
   h.frame(draw);
   CHECK(L.attempts == 2);
   CHECK(L.correct);
@@ -308,4 +321,3 @@ TEST_CASE("lessons: the panel: Next, a choice, a cell and a node clicked, Page D
   CHECK(L.attempt_text == "node 0");
   CHECK(th.settings["lessons"] == "cbs-basics\tqvqvq....\n");
 }
-

@@ -2,8 +2,8 @@
 // flags parsed by the CLI's parser.
 #include "fixtures.hpp"
 #include "model/bundled.hpp"
-#include "model/file_names.hpp"
 #include "model/exports.hpp"
+#include "model/file_names.hpp"
 #include "model/load_job.hpp"
 #include "model/open_file.hpp"
 #include "model/recent.hpp"
@@ -14,11 +14,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <sys/stat.h>
 
 using namespace weecbs;
 using namespace weecbs::viewer;
@@ -51,14 +51,16 @@ TEST_CASE("open: a scen's map: named in its rows, or by MovingAI's naming in ../
   write("viewer-open-test/maps/room.map", "type octile\nheight 1\nwidth 2\nmap\n..\n");
   write("viewer-open-test/scen-random/room-random-3.scen", "version 1\n");
   std::vector<std::string> tried;
-  CHECK(find_map_for_scen("viewer-open-test/scen-random/room-random-3.scen", {}, &tried) == "viewer-open-test/scen-random/../maps/room.map");
+  CHECK(find_map_for_scen("viewer-open-test/scen-random/room-random-3.scen", {}, &tried) ==
+        "viewer-open-test/scen-random/../maps/room.map");
   write("viewer-open-test/scen-random/other.scen", "version 1\n0\tnowhere.map\t2\t1\t0\t0\t1\t0\t1\n");
   tried.clear();
   CHECK(find_map_for_scen("viewer-open-test/scen-random/other.scen", {}, &tried).empty());
   CHECK(tried.front() == "viewer-open-test/scen-random/nowhere.map");
   CHECK(find_map_for_scen("viewer-open-test/scen-random/other.scen", {"viewer-open-test/maps"}).empty());
   write("viewer-open-test/maps/nowhere.map", "type octile\nheight 1\nwidth 2\nmap\n..\n");
-  CHECK(find_map_for_scen("viewer-open-test/scen-random/other.scen", {}) == "viewer-open-test/scen-random/../maps/nowhere.map");
+  CHECK(find_map_for_scen("viewer-open-test/scen-random/other.scen", {}) ==
+        "viewer-open-test/scen-random/../maps/nowhere.map");
   Grid g = load_map("viewer-open-test/maps/room.map");
   CHECK(count_scen_rows("viewer-open-test/scen-random/other.scen", g) == 1);
   write("viewer-open-test/bad.scen", "version 1\n0\troom.map\t2\t1\t0\t0\tx\t0\t1\n");
@@ -143,8 +145,7 @@ TEST_CASE("load job: progress counts the bytes read, a cancel ends the load with
   REQUIRE(solved);
   REQUIRE(!solved->trace_json.empty());
   LoadJob load(solved->trace_json);
-  while (load.step()) {
-  }
+  while (load.step()) {}
   CHECK(load.progress().fraction == Approx(1.0));
   auto loaded = load.take_run();
   REQUIRE(loaded);
@@ -161,8 +162,7 @@ TEST_CASE("load job: progress counts the bytes read, a cancel ends the load with
   CHECK(back.result.stats.cost == loaded->data->result.stats.cost);
   LoadJob cancelled(solved->trace_json);
   cancelled.cancel();  // before the first block: nothing is read
-  while (cancelled.step()) {
-  }
+  while (cancelled.step()) {}
   CHECK(cancelled.take_run() == nullptr);
   CHECK(cancelled.error().find("loading cancelled") != std::string::npos);
 }

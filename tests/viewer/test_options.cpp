@@ -6,8 +6,7 @@
 using weecbs::viewer::parse_options;
 
 TEST_CASE("options: file and flags", "[options]") {
-  auto r = parse_options({"run.json", "--screenshot", "o.png", "--frames", "7", "--select-node=3",
-                          "--time", "2.5"});
+  auto r = parse_options({"run.json", "--screenshot", "o.png", "--frames", "7", "--select-node=3", "--time", "2.5"});
   REQUIRE(r.ok());
   CHECK(r.options.file == "run.json");
   CHECK(r.options.screenshot == "o.png");
@@ -38,7 +37,8 @@ TEST_CASE("options: every solver flag of weecbs is a viewer flag, listed in its 
   for (const weecbs::SolverFlag& f : weecbs::solver_flags()) {
     INFO(f.name);
     std::vector<std::string> args{"maps/rectangle-room.scen", f.name};
-    if (f.kind != weecbs::FlagValue::None) args.push_back(f.kind == weecbs::FlagValue::Integer ? "5" : f.kind == weecbs::FlagValue::Number ? "1.5" : "x");
+    if (f.kind != weecbs::FlagValue::None)
+      args.push_back(f.kind == weecbs::FlagValue::Integer ? "5" : f.kind == weecbs::FlagValue::Number ? "1.5" : "x");
     const auto r = parse_options(args);
     // Choice values need a real choice: the error must then name the flag's value, not an unknown option.
     CHECK(r.error.find("unknown option") == std::string::npos);

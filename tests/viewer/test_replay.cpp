@@ -101,7 +101,8 @@ TEST_CASE("replay: the heat map equals a recount while stepping forwards and bac
 TEST_CASE("replay: the derived trail at a found search's goal pop is its path", "[replay]") {
   // every policy, all pops recorded (fixtures::solve records all unless told)
   const char* flags[] = {"--high-level eecbs -w 1.2", "--high-level eecbs -w 2 --low-level wf --r 4 --wh 2",
-                         "--high-level ecbs -w 2 --low-level wf --r inf --wh 4", "--high-level eecbs -w 2 --low-level wo --wh 2"};
+                         "--high-level ecbs -w 2 --low-level wf --r inf --wh 4",
+                         "--high-level eecbs -w 2 --low-level wo --wh 2"};
   int checked = 0, equal = 0;
   for (const char* f : flags) {
     auto run = fixtures::solve("gen-random-32x32", f, 25);
@@ -120,7 +121,8 @@ TEST_CASE("replay: the derived trail at a found search's goal pop is its path", 
         const PopView a = pop_view(d, s, R.trail_pops[i - 1]), b = pop_view(d, s, R.trail_pops[i]);
         CHECK(a.g + 1 == b.g);
         CHECK(R.trail_pops[i - 1] < R.trail_pops[i]);
-        CHECK(std::abs(d.grid.row(a.cell) - d.grid.row(b.cell)) + std::abs(d.grid.col(a.cell) - d.grid.col(b.cell)) <= 1);
+        CHECK(std::abs(d.grid.row(a.cell) - d.grid.row(b.cell)) + std::abs(d.grid.col(a.cell) - d.grid.col(b.cell)) <=
+              1);
       }
     }
   }

@@ -42,7 +42,8 @@ TEST_CASE("teaching: every preset of every bundled teaching case solves", "[teac
   }
 }
 
-TEST_CASE("teaching: corridor-swap: one agent waits in the pocket, corridor reasoning adds range constraints", "[teaching]") {
+TEST_CASE("teaching: corridor-swap: one agent waits in the pocket, corridor reasoning adds range constraints",
+          "[teaching]") {
   auto run = fixtures::solve("corridor-swap", "--high-level cbs");
   const TraceData& d = data(run);
   CHECK(d.result.stats.cost == 15);
@@ -50,7 +51,8 @@ TEST_CASE("teaching: corridor-swap: one agent waits in the pocket, corridor reas
   CHECK(d.nodes[0].split.card == Cardinality::Cardinal);
   const int sol = d.solution_node;
   CHECK((visits(d, sol, 0, 0, 3) || visits(d, sol, 1, 0, 3)));
-  const bool range = std::any_of(d.constraints.begin(), d.constraints.end(), [](const Constraint& c) { return c.type == ConstraintType::Vertex && c.t1 > c.t0; });
+  const bool range = std::any_of(d.constraints.begin(), d.constraints.end(),
+                                 [](const Constraint& c) { return c.type == ConstraintType::Vertex && c.t1 > c.t0; });
   CHECK(range);
   auto plain = fixtures::solve("corridor-swap", "--high-level cbs --no-corridor");
   CHECK(data(plain).result.stats.cost == 15);
@@ -98,7 +100,8 @@ TEST_CASE("teaching: target-corridor: a target conflict, one branch is infeasibl
   CHECK(d.result.stats.target_splits == 1);
   CHECK(count_nodes(d, [](const TraceNode& n) { return n.status == NodeStatus::Infeasible; }) == 1);
   bool length_min = false, length_max = false;
-  for (const Constraint& c : d.constraints) length_min |= c.type == ConstraintType::LengthMin, length_max |= c.type == ConstraintType::LengthMax;
+  for (const Constraint& c : d.constraints)
+    length_min |= c.type == ConstraintType::LengthMin, length_max |= c.type == ConstraintType::LengthMax;
   CHECK(length_min);
   CHECK(length_max);
   CHECK(visits(d, d.solution_node, 0, 0, 3));  // agent 0 steps into the pocket
@@ -139,7 +142,8 @@ TEST_CASE("teaching: eecbs-queues: EECBS chooses from CLEANUP, OPEN and FOCAL", 
   CHECK(data(ecbs).result.stats.from_open == 0);
 }
 
-TEST_CASE("teaching: rectangle-room: RM splits once on a cardinal rectangle, SG and no rectangles need 24 splits", "[teaching]") {
+TEST_CASE("teaching: rectangle-room: RM splits once on a cardinal rectangle, SG and no rectangles need 24 splits",
+          "[teaching]") {
   auto run = fixtures::solve("rectangle-room", "--high-level cbs");
   const TraceData& d = data(run);
   CHECK(d.result.stats.cost == 31);
@@ -149,7 +153,8 @@ TEST_CASE("teaching: rectangle-room: RM splits once on a cardinal rectangle, SG 
   CHECK(split.card == Cardinality::Cardinal);
   CHECK(split.cell1 == d.grid.cell(3, 3));
   CHECK(split.cell2 == d.grid.cell(6, 6));
-  CHECK(conflict_text(d.grid, split) == "rectangle a0 / a1 at (3,3)-(6,6) t=11 (cardinal)");  // the Inspector's "split on"
+  CHECK(conflict_text(d.grid, split) ==
+        "rectangle a0 / a1 at (3,3)-(6,6) t=11 (cardinal)");  // the Inspector's "split on"
   CHECK(d.result.stats.hl_expanded == 1);
   for (const char* flags : {"--high-level cbs --rectangle sg", "--high-level cbs --no-rectangle"}) {
     INFO(flags);

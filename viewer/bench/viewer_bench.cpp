@@ -65,7 +65,8 @@ std::unique_ptr<TraceData> synth(int nodes, int64_t pops, int agents) {
     for (int t = 0; t < 40; ++t) {
       const int r = d->grid.row(c), col = d->grid.col(c);
       const int dir = static_cast<int>(rng() % 4);
-      const int nr = std::clamp(r + (dir == 0) - (dir == 1), 0, 31), nc = std::clamp(col + (dir == 2) - (dir == 3), 0, 31);
+      const int nr = std::clamp(r + (dir == 0) - (dir == 1), 0, 31),
+                nc = std::clamp(col + (dir == 2) - (dir == 3), 0, 31);
       c = d->grid.cell(nr, nc);
       p.push_back(c);
     }
@@ -76,7 +77,8 @@ std::unique_ptr<TraceData> synth(int nodes, int64_t pops, int agents) {
   for (int i = 0; i < nodes; ++i) {
     TraceNode n;
     n.id = i;
-    n.parent = i == 0 ? -1 : static_cast<int>(rng() % 4 == 0 ? rng() % i : std::max(0, i - 1 - static_cast<int>(rng() % 30)));
+    n.parent =
+        i == 0 ? -1 : static_cast<int>(rng() % 4 == 0 ? rng() % i : std::max(0, i - 1 - static_cast<int>(rng() % 30)));
     n.depth = n.parent < 0 ? 0 : d->nodes[n.parent].depth + 1;
     n.cost = 1000 + n.depth;
     n.lb = 990 + n.depth;
@@ -88,10 +90,12 @@ std::unique_ptr<TraceData> synth(int nodes, int64_t pops, int agents) {
       ds.push_back(TraceDelta{agent, static_cast<int32_t>(p.size() - 1), d->add_path(p)});
     }
     std::vector<Constraint> cons;
-    if (i > 0) cons.push_back(Constraint::vertex(ds[0].agent, static_cast<int>(rng() % 1024), static_cast<int>(rng() % 40)));
+    if (i > 0)
+      cons.push_back(Constraint::vertex(ds[0].agent, static_cast<int>(rng() % 1024), static_cast<int>(rng() % 40)));
     d->set_node(n, cons, ds);
     TraceSearch& s = d->begin_search(i, i, ds[0].agent, 1);
-    for (int64_t k = 0; k < per; ++k) d->pops.push(static_cast<int32_t>(rng() % 1024), static_cast<int32_t>(k), 0, 0, 0, 0, 0, 0, 0, 0);
+    for (int64_t k = 0; k < per; ++k)
+      d->pops.push(static_cast<int32_t>(rng() % 1024), static_cast<int32_t>(k), 0, 0, 0, 0, 0, 0, 0, 0);
     s.pop_count = static_cast<uint64_t>(per);
     if (rng() % 2 == 0 || i == 0) d->mark_expanded(i, order++, Queue::Focal, nullptr);
   }
@@ -117,7 +121,8 @@ struct Sample {
 };
 
 void report(const char* name, Sample& s, const char* note) {
-  std::printf("%-44s mean %6.2f  median %6.2f  p95 %6.2f  max %6.2f ms   %s\n", name, s.mean(), s.pct(0.5), s.pct(0.95), s.pct(1.0), note);
+  std::printf("%-44s mean %6.2f  median %6.2f  p95 %6.2f  max %6.2f ms   %s\n", name, s.mean(), s.pct(0.5), s.pct(0.95),
+              s.pct(1.0), note);
 }
 
 }  // namespace
@@ -129,18 +134,26 @@ int main(int argc, char** argv) {
   ImVec2 size(1600, 1000);
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--synth" && i + 2 < argc) synth_nodes = std::atoi(argv[++i]), synth_pops = std::atoll(argv[++i]);
-    else if (a == "--agents" && i + 1 < argc) agents = std::atoi(argv[++i]);
-    else if (a == "--frames" && i + 1 < argc) frames = std::atoi(argv[++i]);
-    else if (a == "--size" && i + 1 < argc) std::sscanf(argv[++i], "%fx%f", &size.x, &size.y);
-    else if (a[0] != '-') trace = a;
+    if (a == "--synth" && i + 2 < argc)
+      synth_nodes = std::atoi(argv[++i]), synth_pops = std::atoll(argv[++i]);
+    else if (a == "--agents" && i + 1 < argc)
+      agents = std::atoi(argv[++i]);
+    else if (a == "--frames" && i + 1 < argc)
+      frames = std::atoi(argv[++i]);
+    else if (a == "--size" && i + 1 < argc)
+      std::sscanf(argv[++i], "%fx%f", &size.x, &size.y);
+    else if (a[0] != '-')
+      trace = a;
     else {
-      std::fprintf(stderr, "usage: weecbs-viewer-bench TRACE.json | --synth NODES POPS [--agents K] [--frames N] [--size WxH]\n");
+      std::fprintf(
+          stderr,
+          "usage: weecbs-viewer-bench TRACE.json | --synth NODES POPS [--agents K] [--frames N] [--size WxH]\n");
       return 2;
     }
   }
   if (trace.empty() && synth_nodes <= 0) {
-    std::fprintf(stderr, "usage: weecbs-viewer-bench TRACE.json | --synth NODES POPS [--agents K] [--frames N] [--size WxH]\n");
+    std::fprintf(stderr,
+                 "usage: weecbs-viewer-bench TRACE.json | --synth NODES POPS [--agents K] [--frames N] [--size WxH]\n");
     return 2;
   }
 
@@ -160,11 +173,14 @@ int main(int argc, char** argv) {
   const double derive = wall_now() - w1;
   const long rss1 = status_kb("VmRSS:"), hwm = status_kb("VmHWM:");
   const TraceData& d = *run->data;
-  std::printf("run: %d CT nodes (%zu expanded, depth %d), %d agents, %zu searches, %lld pops, %dx%d map\n", run->nodes(), d.expansions.size(),
-              run->tree().max_depth, d.agents(), d.searches.size(), static_cast<long long>(d.total_pops_recorded()), d.grid.width, d.grid.height);
-  std::printf("load: %.2f s wall (%.2f s CPU) %s; run indices + tree layout %.3f s\n", load_wall, load_cpu, trace.empty() ? "synthesized" : "read_trace", derive);
-  std::printf("memory: RSS %+.0f MB after loading (peak %.0f MB); model estimate %.0f MB\n", static_cast<double>(rss1 - rss0) / 1024.0,
-              static_cast<double>(hwm) / 1024.0, static_cast<double>(d.bytes()) / 1048576.0);
+  std::printf("run: %d CT nodes (%zu expanded, depth %d), %d agents, %zu searches, %lld pops, %dx%d map\n",
+              run->nodes(), d.expansions.size(), run->tree().max_depth, d.agents(), d.searches.size(),
+              static_cast<long long>(d.total_pops_recorded()), d.grid.width, d.grid.height);
+  std::printf("load: %.2f s wall (%.2f s CPU) %s; run indices + tree layout %.3f s\n", load_wall, load_cpu,
+              trace.empty() ? "synthesized" : "read_trace", derive);
+  std::printf("memory: RSS %+.0f MB after loading (peak %.0f MB); model estimate %.0f MB\n",
+              static_cast<double>(rss1 - rss0) / 1024.0, static_cast<double>(hwm) / 1024.0,
+              static_cast<double>(d.bytes()) / 1048576.0);
 
   platform::HeadlessConfig hc;
   hc.display_size = size;
@@ -179,8 +195,11 @@ int main(int argc, char** argv) {
     ImGui::End();
   };
   platform::Host host;
-  host.create_texture = [](int, int, const uint32_t*) { return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(1)); };
-  auto measure = [&](const char* name, const std::function<void(int)>& before, const std::function<void()>& body, const char* note) {
+  host.create_texture = [](int, int, const uint32_t*) {
+    return reinterpret_cast<ImTextureID>(static_cast<intptr_t>(1));
+  };
+  auto measure = [&](const char* name, const std::function<void(int)>& before, const std::function<void()>& body,
+                     const char* note) {
     Sample s;
     for (int i = 0; i < frames + 5; ++i) {
       if (before) before(i);
@@ -201,7 +220,8 @@ int main(int argc, char** argv) {
   std::snprintf(note, sizeof note, "(%d nodes and %d edges drawn after merging)", ct.drawn_nodes, ct.drawn_edges);
   std::printf("%44s %s\n", "", note);
   ct.fit_request = true;
-  measure("CT view: fitted, panning every frame", [&](int i) { ct.pz.offset.x += (i % 2 ? 3.0f : -3.0f); }, ct_body, "");
+  measure(
+      "CT view: fitted, panning every frame", [&](int i) { ct.pz.offset.x += (i % 2 ? 3.0f : -3.0f); }, ct_body, "");
   auto centre_on = [&](int id, float sx, float sy) {
     ct.pz.sx = sx, ct.pz.sy = sy;
     const TreeLayout& L = run->tree();
@@ -221,10 +241,13 @@ int main(int argc, char** argv) {
   std::snprintf(note, sizeof note, "(%d nodes drawn)", ct.drawn_nodes);
   std::printf("%44s %s\n", "", note);
   select_node(*run, 0);
-  measure("CT view: stepping n every frame", [&](int) {
-    const int nx = next_expansion(*run, run->cursor.node);
-    select_node(*run, nx >= 0 ? nx : 0);
-  }, ct_body, "(includes the node detail rebuild)");
+  measure(
+      "CT view: stepping n every frame",
+      [&](int) {
+        const int nx = next_expansion(*run, run->cursor.node);
+        select_node(*run, nx >= 0 ? nx : 0);
+      },
+      ct_body, "(includes the node detail rebuild)");
 
   // Map view
   select_node(*run, sol);
@@ -237,16 +260,21 @@ int main(int argc, char** argv) {
   run->playback.playing = true;
   run->playback.loop = true;
   run->playback.speed = 5;
-  measure("map view: all paths, playing", [&](int) { advance_playback(*run, 1.0 / 60); }, map_body, "");
+  measure(
+      "map view: all paths, playing", [&](int) { advance_playback(*run, 1.0 / 60); }, map_body, "");
   map.pz.sx = map.pz.sy = 60;
-  measure("map view: zoomed in, playing", [&](int) { advance_playback(*run, 1.0 / 60); }, map_body, "");
+  measure(
+      "map view: zoomed in, playing", [&](int) { advance_playback(*run, 1.0 / 60); }, map_body, "");
   run->playback.playing = false;
   map.fit_request = true;
   select_node(*run, 0);
-  measure("map view: stepping n every frame", [&](int) {
-    const int nx = next_expansion(*run, run->cursor.node);
-    select_node(*run, nx >= 0 ? nx : 0);
-  }, map_body, "(includes the node detail rebuild)");
+  measure(
+      "map view: stepping n every frame",
+      [&](int) {
+        const int nx = next_expansion(*run, run->cursor.node);
+        select_node(*run, nx >= 0 ? nx : 0);
+      },
+      map_body, "(includes the node detail rebuild)");
 
   // The whole app: menu, inspector, stats, map and CT panels, as the user sees it.
   if (!trace.empty()) {

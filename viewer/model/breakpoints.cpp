@@ -12,9 +12,12 @@ std::string describe(const Breakpoint& b) {
   char buf[128];
   switch (b.kind) {
     case BreakKind::AgentConstrained: std::snprintf(buf, sizeof buf, "agent %d gets constrained", b.agent); break;
-    case BreakKind::SearchOver: std::snprintf(buf, sizeof buf, "a low-level search exceeds %lld pops", static_cast<long long>(b.pops)); break;
+    case BreakKind::SearchOver:
+      std::snprintf(buf, sizeof buf, "a low-level search exceeds %lld pops", static_cast<long long>(b.pops));
+      break;
     case BreakKind::ConflictSplit:
-      std::snprintf(buf, sizeof buf, "split on a %s%s%s conflict", b.cardinality >= 0 ? to_string(static_cast<Cardinality>(b.cardinality)) : "",
+      std::snprintf(buf, sizeof buf, "split on a %s%s%s conflict",
+                    b.cardinality >= 0 ? to_string(static_cast<Cardinality>(b.cardinality)) : "",
                     b.cardinality >= 0 ? " " : "", to_string(b.conflict));
       break;
     case BreakKind::CostRises: std::snprintf(buf, sizeof buf, "the chosen node's cost rises"); break;
@@ -57,18 +60,20 @@ void BreakScanner::on_search(const TraceData& d, int s, std::vector<BreakHit>& h
     if (!b.enabled) continue;
     BreakHit h{ItemKind::Search, s, x.node, -1, static_cast<int32_t>(i), {}};
     char buf[160];
-    if (b.kind == BreakKind::AgentConstrained && x.agent == b.agent && x.node > 0 && x.node < static_cast<int>(d.nodes.size())) {
+    if (b.kind == BreakKind::AgentConstrained && x.agent == b.agent && x.node > 0 &&
+        x.node < static_cast<int>(d.nodes.size())) {
       for (const Constraint& c : d.constraints_of(x.node))
         if (c.agent == b.agent) {
-          std::snprintf(buf, sizeof buf, "CT node %d constrains agent %d: %s", x.node, b.agent, constraint_text(d.grid, c).c_str());
+          std::snprintf(buf, sizeof buf, "CT node %d constrains agent %d: %s", x.node, b.agent,
+                        constraint_text(d.grid, c).c_str());
           h.why = buf;
           hits.push_back(h);
           break;
         }
     } else if (b.kind == BreakKind::SearchOver && static_cast<int64_t>(x.expanded) > b.pops) {
       h.pop = std::min<int64_t>(b.pops, static_cast<int64_t>(x.pop_count) - 1);
-      std::snprintf(buf, sizeof buf, "search #%d (agent %d, CT node %d) pops %llu > %lld", s, x.agent, x.node, static_cast<unsigned long long>(x.expanded),
-                    static_cast<long long>(b.pops));
+      std::snprintf(buf, sizeof buf, "search #%d (agent %d, CT node %d) pops %llu > %lld", s, x.agent, x.node,
+                    static_cast<unsigned long long>(x.expanded), static_cast<long long>(b.pops));
       h.why = buf;
       hits.push_back(h);
     }
@@ -99,8 +104,10 @@ void BreakScanner::on_choice(const TraceData& d, int pos, int node, std::vector<
   admit(d, pos);
   while (!open_.empty()) {
     const TraceNode& t = d.nodes[open_.top().second];
-    if (t.expansion >= 0 && t.expansion < pos) open_.pop();
-    else break;
+    if (t.expansion >= 0 && t.expansion < pos)
+      open_.pop();
+    else
+      break;
   }
   const double lb = open_.empty() ? last_lb_ : open_.top().first;
   char buf[200];
@@ -111,12 +118,17 @@ void BreakScanner::on_choice(const TraceData& d, int pos, int node, std::vector<
     bool hit = false;
     switch (b.kind) {
       case BreakKind::ConflictSplit:
-        hit = x.has_split && !x.is_solution && x.split.type == b.conflict && (b.cardinality < 0 || static_cast<int>(x.split.card) == b.cardinality);
-        if (hit) std::snprintf(buf, sizeof buf, "expansion %d splits CT node %d on %s", pos, node, conflict_text(d.grid, x.split).c_str());
+        hit = x.has_split && !x.is_solution && x.split.type == b.conflict &&
+              (b.cardinality < 0 || static_cast<int>(x.split.card) == b.cardinality);
+        if (hit)
+          std::snprintf(buf, sizeof buf, "expansion %d splits CT node %d on %s", pos, node,
+                        conflict_text(d.grid, x.split).c_str());
         break;
       case BreakKind::CostRises:
         hit = last_cost_ >= 0 && x.cost > last_cost_;
-        if (hit) std::snprintf(buf, sizeof buf, "CT node %d: cost %lld > %lld", node, static_cast<long long>(x.cost), static_cast<long long>(last_cost_));
+        if (hit)
+          std::snprintf(buf, sizeof buf, "CT node %d: cost %lld > %lld", node, static_cast<long long>(x.cost),
+                        static_cast<long long>(last_cost_));
         break;
       case BreakKind::LbRises:
         hit = last_lb_ >= 0 && lb > last_lb_ + 1e-9;
@@ -124,7 +136,8 @@ void BreakScanner::on_choice(const TraceData& d, int pos, int node, std::vector<
         break;
       case BreakKind::ChosenFrom:
         hit = x.chosen_from == b.queue;
-        if (hit) std::snprintf(buf, sizeof buf, "CT node %d chosen from %s (choice %d)", node, queue_name(b.queue), pos);
+        if (hit)
+          std::snprintf(buf, sizeof buf, "CT node %d chosen from %s (choice %d)", node, queue_name(b.queue), pos);
         break;
       default: break;
     }
@@ -148,7 +161,7 @@ void BreakScanner::scan(const TraceData& d, bool done, std::vector<BreakHit>& hi
         continue;
       }
       if (ph == -2 && !done && next_exp_ >= ne) break;  // its node is not recorded yet
-      if (ph == -2 && next_exp_ >= ne) {  // finished run, node never recorded: keep the order
+      if (ph == -2 && next_exp_ >= ne) {                // finished run, node never recorded: keep the order
         on_search(d, static_cast<int>(next_search_++), hits);
         continue;
       }
@@ -176,7 +189,8 @@ std::vector<BreakHit> find_hits(const Run& run, const std::vector<Breakpoint>& b
   BreakScanner s;
   s.reset(bps);
   s.scan(*run.data, true, hits);
-  std::stable_sort(hits.begin(), hits.end(), [&](const BreakHit& a, const BreakHit& b) { return hit_position(run, a) < hit_position(run, b); });
+  std::stable_sort(hits.begin(), hits.end(),
+                   [&](const BreakHit& a, const BreakHit& b) { return hit_position(run, a) < hit_position(run, b); });
   return hits;
 }
 
@@ -187,8 +201,10 @@ constexpr int64_t kPopSlots = int64_t{1} << 40;  // pops within one timeline ite
 int64_t hit_position(const Run& run, const BreakHit& h) {
   const WorkSeries& w = run.work_series();
   int64_t item = -1;
-  if (h.kind == ItemKind::Search && h.index >= 0 && h.index < static_cast<int>(w.search_item.size())) item = w.search_item[h.index];
-  if (h.kind == ItemKind::Choice && h.index >= 0 && h.index < static_cast<int>(w.choice_item.size())) item = w.choice_item[h.index];
+  if (h.kind == ItemKind::Search && h.index >= 0 && h.index < static_cast<int>(w.search_item.size()))
+    item = w.search_item[h.index];
+  if (h.kind == ItemKind::Choice && h.index >= 0 && h.index < static_cast<int>(w.choice_item.size()))
+    item = w.choice_item[h.index];
   return item * kPopSlots + std::max<int64_t>(0, h.pop);
 }
 

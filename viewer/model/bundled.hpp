@@ -18,7 +18,7 @@ struct Preset {
 };
 
 struct BundledInstance {
-  std::string name;       // scen stem
+  std::string name;  // scen stem
   std::string scen_path;
   std::string description;
   std::vector<Preset> presets;

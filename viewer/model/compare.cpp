@@ -13,15 +13,18 @@ using Key = std::vector<std::tuple<int32_t, int, int32_t, int32_t, int32_t, int3
 
 Key branch_key(const TraceData& d, int n) {
   Key k;
-  for (const Constraint& c : d.constraints_of(n)) k.emplace_back(c.agent, static_cast<int>(c.type), c.cell, c.cell2, c.t0, c.t1);
+  for (const Constraint& c : d.constraints_of(n))
+    k.emplace_back(c.agent, static_cast<int>(c.type), c.cell, c.cell2, c.t0, c.t1);
   std::sort(k.begin(), k.end());
   if (d.nodes[n].is_bypass) k.emplace_back(-1, -1, -1, -1, -1, -1);  // bypass children match bypass children
   return k;
 }
 
 std::string same_instance(const TraceData& a, const TraceData& b) {
-  if (a.grid.width != b.grid.width || a.grid.height != b.grid.height || a.grid.free != b.grid.free) return "the maps differ";
-  if (a.starts != b.starts || a.goals != b.goals) return "the agents differ (" + std::to_string(a.agents()) + " vs " + std::to_string(b.agents()) + ")";
+  if (a.grid.width != b.grid.width || a.grid.height != b.grid.height || a.grid.free != b.grid.free)
+    return "the maps differ";
+  if (a.starts != b.starts || a.goals != b.goals)
+    return "the agents differ (" + std::to_string(a.agents()) + " vs " + std::to_string(b.agents()) + ")";
   return "";
 }
 
@@ -155,11 +158,14 @@ void build_comparison(const Run& ra, const Run& rb, Comparison& c) {
     s += x == 0 ? "the root" : "A's node " + std::to_string(x) + " / B's node " + std::to_string(y);
     s += " (depth " + std::to_string(na_.depth) + "): ";
     if (na_.cost != nb_.cost || na_.num_conflicts != nb_.num_conflicts)
-      s += "its paths differ (cost " + std::to_string(na_.cost) + " vs " + std::to_string(nb_.cost) + ", conflicts " + std::to_string(na_.num_conflicts) + " vs " +
-           std::to_string(nb_.num_conflicts) + "); ";
-    if (na_.has_split && nb_.has_split) s += "A splits on " + conflict_text(A.grid, na_.split) + ", B on " + conflict_text(B.grid, nb_.split);
-    else if (na_.has_split != nb_.has_split) s += na_.has_split ? "only A expands it" : "only B expands it";
-    else s += "different children";
+      s += "its paths differ (cost " + std::to_string(na_.cost) + " vs " + std::to_string(nb_.cost) + ", conflicts " +
+           std::to_string(na_.num_conflicts) + " vs " + std::to_string(nb_.num_conflicts) + "); ";
+    if (na_.has_split && nb_.has_split)
+      s += "A splits on " + conflict_text(A.grid, na_.split) + ", B on " + conflict_text(B.grid, nb_.split);
+    else if (na_.has_split != nb_.has_split)
+      s += na_.has_split ? "only A expands it" : "only B expands it";
+    else
+      s += "different children";
     c.summary = s;
   }
 }
@@ -168,7 +174,8 @@ int counterpart(const Comparison& c, bool from_a, int node) {
   const Run* r = from_a ? c.a : c.b;
   const auto& to = from_a ? c.a_to_b : c.b_to_a;
   if (!r || !r->data) return -1;
-  for (int x = node, guard = 0; x >= 0 && x < static_cast<int>(to.size()) && guard <= r->nodes(); x = r->data->nodes[x].parent, ++guard)
+  for (int x = node, guard = 0; x >= 0 && x < static_cast<int>(to.size()) && guard <= r->nodes();
+       x = r->data->nodes[x].parent, ++guard)
     if (to[x] >= 0) return to[x];
   return -1;
 }

@@ -31,7 +31,7 @@ struct Comparison {
   const Run* a = nullptr;
   const Run* b = nullptr;
   uint64_t a_serial = 0, b_serial = 0;  // the runs it was built for (pointers may be reused)
-  std::string problem;  // not the same instance: why ("" = same)
+  std::string problem;                  // not the same instance: why ("" = same)
   std::vector<int32_t> a_to_b, b_to_a;  // matched node of the other run (-1)
   std::vector<int32_t> a_m, b_m;        // node -> merged node
   std::vector<int32_t> m_a, m_b;        // merged node -> node of A / B (-1)
@@ -40,8 +40,8 @@ struct Comparison {
   TraceData merged;                     // the merged tree's shape (parents, children) for the layout
   TreeLayout layout;
   CompareSide sa, sb;
-  int32_t first_divergence = -1;        // merged node (shallowest, then leftmost)
-  std::string summary;                  // the divergence in words
+  int32_t first_divergence = -1;  // merged node (shallowest, then leftmost)
+  std::string summary;            // the divergence in words
 };
 
 void build_comparison(const Run& a, const Run& b, Comparison& out);

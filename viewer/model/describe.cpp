@@ -11,9 +11,15 @@ std::string cell_text(const Grid& g, int cell) {
 
 std::string conflict_text(const Grid& g, const Conflict& c) {
   std::string s = to_string(c.type);
-  s.append(" a").append(std::to_string(c.a1)).append(" / a").append(std::to_string(c.a2)).append(" at ").append(cell_text(g, c.cell1));
+  s.append(" a")
+      .append(std::to_string(c.a1))
+      .append(" / a")
+      .append(std::to_string(c.a2))
+      .append(" at ")
+      .append(cell_text(g, c.cell1));
   if (c.type == ConflictType::Edge || c.type == ConflictType::Corridor) s.append("<->").append(cell_text(g, c.cell2));
-  if (c.type == ConflictType::Rectangle && c.cell2 >= 0) s.append("-").append(cell_text(g, c.cell2));  // opposite corners
+  if (c.type == ConflictType::Rectangle && c.cell2 >= 0)
+    s.append("-").append(cell_text(g, c.cell2));  // opposite corners
   s.append(" t=").append(std::to_string(c.t));
   if (c.card != Cardinality::Unknown) s.append(" (").append(to_string(c.card)).append(")");
   return s;
@@ -25,17 +31,34 @@ std::string constraint_text(const Grid& g, const Constraint& c) {
   switch (c.type) {
     case ConstraintType::Vertex:
       s.append("not at ").append(cell_text(g, c.cell));
-      if (c.t0 == c.t1) s.append(" at t=").append(std::to_string(c.t0));
-      else s.append(" during t=").append(std::to_string(c.t0)).append("..").append(std::to_string(c.t1));
+      if (c.t0 == c.t1)
+        s.append(" at t=").append(std::to_string(c.t0));
+      else
+        s.append(" during t=").append(std::to_string(c.t0)).append("..").append(std::to_string(c.t1));
       break;
     case ConstraintType::Edge:
-      s.append("not ").append(cell_text(g, c.cell)).append("->").append(cell_text(g, c.cell2)).append(" arriving t=").append(std::to_string(c.t0));
+      s.append("not ")
+          .append(cell_text(g, c.cell))
+          .append("->")
+          .append(cell_text(g, c.cell2))
+          .append(" arriving t=")
+          .append(std::to_string(c.t0));
       break;
     case ConstraintType::LengthMin:
-      s.append("path length > ").append(std::to_string(c.t0)).append(" (still moving after t=").append(std::to_string(c.t0)).append(")");
+      s.append("path length > ")
+          .append(std::to_string(c.t0))
+          .append(" (still moving after t=")
+          .append(std::to_string(c.t0))
+          .append(")");
       break;
     case ConstraintType::LengthMax:
-      s.append("path length <= ").append(std::to_string(c.t0)).append(" (others keep off ").append(cell_text(g, c.cell)).append(" from t=").append(std::to_string(c.t0)).append(")");
+      s.append("path length <= ")
+          .append(std::to_string(c.t0))
+          .append(" (others keep off ")
+          .append(cell_text(g, c.cell))
+          .append(" from t=")
+          .append(std::to_string(c.t0))
+          .append(")");
       break;
   }
   return s;
@@ -63,6 +86,5 @@ const char* queue_name(Queue q) {
   }
   return "-";
 }
-
 
 }  // namespace weecbs::viewer

@@ -17,6 +17,6 @@ std::string cell_text(const Grid& g, int cell);
 std::string conflict_text(const Grid& g, const Conflict& c);
 std::string constraint_text(const Grid& g, const Constraint& c);
 std::string path_text(const Grid& g, std::span<const int32_t> path, size_t max_cells = 64);
-const char* queue_name(Queue q);    // "CLEANUP", "OPEN", "FOCAL"
+const char* queue_name(Queue q);  // "CLEANUP", "OPEN", "FOCAL"
 
 }  // namespace weecbs::viewer

@@ -15,13 +15,16 @@ namespace weecbs::viewer {
 std::string export_name(const Run& run, const std::string& suffix) {
   std::string s = run.label.empty() ? std::string("weecbs-run") : run.label;
   for (char& c : s)
-    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.')) c = '_';
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
+          c == '.'))
+      c = '_';
   return s + suffix;
 }
 
 std::string stats_csv_text(const Run& run) {
   const TraceData& d = *run.data;
-  return stats_csv_header() + "\n" + stats_csv_row(d.map_name, d.scen_name, d.agents(), d.params.solver, d.result.stats) + "\n";
+  return stats_csv_header() + "\n" +
+         stats_csv_row(d.map_name, d.scen_name, d.agents(), d.params.solver, d.result.stats) + "\n";
 }
 
 std::string paths_file_text(const Run& run, int node) {

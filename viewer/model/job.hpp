@@ -14,19 +14,19 @@
 namespace weecbs::viewer {
 
 struct JobProgress {
-  double elapsed = 0;      // seconds
-  Stats stats;             // the solver's counters so far (solves)
-  int64_t nodes = 0;       // CT nodes recorded so far
-  int64_t pops = 0;        // low-level pops recorded so far
-  std::string phase;       // "loading", "solving", ...
-  double fraction = -1;    // share done when known (trace loads), else -1
+  double elapsed = 0;    // seconds
+  Stats stats;           // the solver's counters so far (solves)
+  int64_t nodes = 0;     // CT nodes recorded so far
+  int64_t pops = 0;      // low-level pops recorded so far
+  std::string phase;     // "loading", "solving", ...
+  double fraction = -1;  // share done when known (trace loads), else -1
 };
 
 class Job {
  public:
   virtual ~Job() = default;
-  virtual bool step() = 0;    // one unit of work; false once finished
-  virtual void cancel() = 0;  // any thread; the job ends soon after
+  virtual bool step() = 0;                   // one unit of work; false once finished
+  virtual void cancel() = 0;                 // any thread; the job ends soon after
   virtual JobProgress progress() const = 0;  // any thread
   virtual std::string title() const = 0;
   // After step() returned false: the run, or null with error() saying why.

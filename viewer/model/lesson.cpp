@@ -54,11 +54,13 @@ struct Checker {
     return true;
   }
   template <class T>
-  bool integer(const json& o, const char* key, const std::string& where, T& out, long long lo, long long hi = (1ll << 40)) {
+  bool integer(const json& o, const char* key, const std::string& where, T& out, long long lo,
+               long long hi = (1ll << 40)) {
     if (!o.contains(key)) return true;
     if (!o[key].is_number_integer()) return fail(where + "." + key, "must be an integer");
     const long long v = o[key].get<long long>();
-    if (v < lo || v > hi) return fail(where + "." + key, "must be in " + std::to_string(lo) + ".." + std::to_string(hi));
+    if (v < lo || v > hi)
+      return fail(where + "." + key, "must be in " + std::to_string(lo) + ".." + std::to_string(hi));
     out = static_cast<T>(v);
     return true;
   }
@@ -69,7 +71,8 @@ struct Checker {
     out = v;
     return true;
   }
-  bool opt_str(const json& o, const char* key, const std::string& where, std::optional<std::string>& out, std::initializer_list<const char*> one_of) {
+  bool opt_str(const json& o, const char* key, const std::string& where, std::optional<std::string>& out,
+               std::initializer_list<const char*> one_of) {
     if (!o.contains(key)) return true;
     std::string v;
     if (!str(o, key, where, v, true)) return false;
@@ -82,8 +85,10 @@ struct Checker {
   }
 };
 
-const char* const kStatsFields[] = {"hl_expanded", "hl_generated", "ll_calls", "ll_expanded", "bypasses", "cardinal", "semi", "non", "target_splits",
-                                    "corridor_splits", "rectangle_splits", "from_cleanup", "from_open", "from_focal", "root_cost", "root_lb"};
+const char* const kStatsFields[] = {"hl_expanded",      "hl_generated", "ll_calls",  "ll_expanded",   "bypasses",
+                                    "cardinal",         "semi",         "non",       "target_splits", "corridor_splits",
+                                    "rectangle_splits", "from_cleanup", "from_open", "from_focal",    "root_cost",
+                                    "root_lb"};
 
 long long stats_field(const Stats& s, const std::string& f) {
   if (f == "hl_expanded") return s.hl_expanded;
@@ -108,7 +113,9 @@ long long stats_field(const Stats& s, const std::string& f) {
 bool parse_question(Checker& c, const json& q, const std::string& w, LessonQuestion& out) {
   if (!c.keys(q, w, {"kind", "prompt", "choices", "answer", "explain"})) return false;
   std::string kind;
-  if (!c.str(q, "kind", w, kind, true) || !c.str(q, "prompt", w, out.prompt, true) || !c.str(q, "explain", w, out.explain, true)) return false;
+  if (!c.str(q, "kind", w, kind, true) || !c.str(q, "prompt", w, out.prompt, true) ||
+      !c.str(q, "explain", w, out.explain, true))
+    return false;
   if (!q.contains("answer")) return c.fail(w + ".answer", "required");
   const json& a = q["answer"];
   if (kind == "choice") {
@@ -116,21 +123,25 @@ bool parse_question(Checker& c, const json& q, const std::string& w, LessonQuest
     if (!q.contains("choices") || !q["choices"].is_array() || q["choices"].size() < 2 || q["choices"].size() > 6)
       return c.fail(w + ".choices", "a choice question needs 2 to 6 choices");
     for (const json& x : q["choices"]) {
-      if (!x.is_string() || x.get<std::string>().empty()) return c.fail(w + ".choices", "every choice must be a non-empty string");
+      if (!x.is_string() || x.get<std::string>().empty())
+        return c.fail(w + ".choices", "every choice must be a non-empty string");
       out.choices.push_back(x.get<std::string>());
     }
-    if (!a.is_number_integer() || a.get<long long>() < 0 || a.get<long long>() >= static_cast<long long>(out.choices.size()))
+    if (!a.is_number_integer() || a.get<long long>() < 0 ||
+        a.get<long long>() >= static_cast<long long>(out.choices.size()))
       return c.fail(w + ".answer", "must be the index (0-based) of one of the choices");
     out.answer = a.get<int>();
   } else if (kind == "agent" || kind == "node") {
     out.kind = kind == "agent" ? QuestionKind::Agent : QuestionKind::Node;
     if (q.contains("choices")) return c.fail(w + ".choices", "only a choice question has choices");
-    if (!a.is_number_integer() || a.get<long long>() < 0 || a.get<long long>() > 1000000) return c.fail(w + ".answer", "must be an " + kind + " id >= 0");
+    if (!a.is_number_integer() || a.get<long long>() < 0 || a.get<long long>() > 1000000)
+      return c.fail(w + ".answer", "must be an " + kind + " id >= 0");
     out.answer = a.get<int>();
   } else if (kind == "cell") {
     out.kind = QuestionKind::Cell;
     if (q.contains("choices")) return c.fail(w + ".choices", "only a choice question has choices");
-    if (!a.is_array() || a.size() != 2 || !a[0].is_number_integer() || !a[1].is_number_integer() || a[0].get<int>() < 0 || a[1].get<int>() < 0)
+    if (!a.is_array() || a.size() != 2 || !a[0].is_number_integer() || !a[1].is_number_integer() ||
+        a[0].get<int>() < 0 || a[1].get<int>() < 0)
       return c.fail(w + ".answer", "must be [row, col]");
     out.answer_row = a[0].get<int>();
     out.answer_col = a[1].get<int>();
@@ -142,16 +153,19 @@ bool parse_question(Checker& c, const json& q, const std::string& w, LessonQuest
 
 bool parse_expect(Checker& c, const json& e, const std::string& w, LessonExpect& out) {
   if (!c.keys(e, w,
-              {"status", "cost", "lb", "nodes", "infeasible_nodes", "bypass_nodes", "stats", "node_cost", "node_lb", "node_conflicts", "node_status",
-               "split_type", "split_cardinality", "children_cost"}))
+              {"status", "cost", "lb", "nodes", "infeasible_nodes", "bypass_nodes", "stats", "node_cost", "node_lb",
+               "node_conflicts", "node_status", "split_type", "split_cardinality", "children_cost"}))
     return false;
-  if (!c.opt_str(e, "status", w, out.status, {"solved", "timeout", "no_solution", "node_limit", "memory", "cancelled"})) return false;
+  if (!c.opt_str(e, "status", w, out.status, {"solved", "timeout", "no_solution", "node_limit", "memory", "cancelled"}))
+    return false;
   if (!c.opt_int(e, "cost", w, out.cost) || !c.opt_int(e, "lb", w, out.lb) || !c.opt_int(e, "nodes", w, out.nodes) ||
-      !c.opt_int(e, "infeasible_nodes", w, out.infeasible_nodes) || !c.opt_int(e, "bypass_nodes", w, out.bypass_nodes) ||
-      !c.opt_int(e, "node_cost", w, out.node_cost) || !c.opt_int(e, "node_lb", w, out.node_lb) || !c.opt_int(e, "node_conflicts", w, out.node_conflicts))
+      !c.opt_int(e, "infeasible_nodes", w, out.infeasible_nodes) ||
+      !c.opt_int(e, "bypass_nodes", w, out.bypass_nodes) || !c.opt_int(e, "node_cost", w, out.node_cost) ||
+      !c.opt_int(e, "node_lb", w, out.node_lb) || !c.opt_int(e, "node_conflicts", w, out.node_conflicts))
     return false;
   if (!c.opt_str(e, "node_status", w, out.node_status, {"open", "expanded", "infeasible", "discarded"})) return false;
-  if (!c.opt_str(e, "split_type", w, out.split_type, {"vertex", "edge", "target", "corridor", "rectangle", "none"})) return false;
+  if (!c.opt_str(e, "split_type", w, out.split_type, {"vertex", "edge", "target", "corridor", "rectangle", "none"}))
+    return false;
   if (!c.opt_str(e, "split_cardinality", w, out.split_cardinality, {"cardinal", "semi", "non"})) return false;
   if (e.contains("stats")) {
     const json& s = e["stats"];
@@ -159,7 +173,9 @@ bool parse_expect(Checker& c, const json& e, const std::string& w, LessonExpect&
     for (auto it = s.begin(); it != s.end(); ++it) {
       bool known = false;
       for (const char* f : kStatsFields) known = known || it.key() == f;
-      if (!known) return c.fail(w + ".stats." + it.key(), "not a Stats field (hl_expanded, hl_generated, ll_calls, bypasses, from_focal, ...)");
+      if (!known)
+        return c.fail(w + ".stats." + it.key(),
+                      "not a Stats field (hl_expanded, hl_generated, ll_calls, bypasses, from_focal, ...)");
       if (!it.value().is_number_integer()) return c.fail(w + ".stats." + it.key(), "must be an integer");
       out.stats[it.key()] = it.value().get<long long>();
     }
@@ -179,26 +195,30 @@ bool parse_expect(Checker& c, const json& e, const std::string& w, LessonExpect&
 
 bool parse_step(Checker& c, const json& s, const std::string& w, LessonStep& out) {
   if (!c.keys(s, w,
-              {"title", "text", "instance", "k", "flags", "node", "time", "search", "pop", "panel", "sweep_r", "sweep_wh", "agent", "agents", "cells", "split",
-               "question", "expect"}))
+              {"title", "text", "instance", "k", "flags", "node", "time", "search", "pop", "panel", "sweep_r",
+               "sweep_wh", "agent", "agents", "cells", "split", "question", "expect"}))
     return false;
   if (!c.str(s, "title", w, out.title, true) || !c.str(s, "text", w, out.text, true)) return false;
   if (!c.str(s, "instance", w, out.instance, false) || !c.str(s, "flags", w, out.flags, false)) return false;
-  if (!c.integer(s, "k", w, out.k, 1, 100000) || !c.integer(s, "search", w, out.search, 0, 1000000) || !c.integer(s, "pop", w, out.pop, 0) ||
-      !c.integer(s, "agent", w, out.agent, 0, 100000))
+  if (!c.integer(s, "k", w, out.k, 1, 100000) || !c.integer(s, "search", w, out.search, 0, 1000000) ||
+      !c.integer(s, "pop", w, out.pop, 0) || !c.integer(s, "agent", w, out.agent, 0, 100000))
     return false;
   if (s.contains("node")) {
     const json& n = s["node"];
-    if (n.is_string() && n.get<std::string>() == "root") out.node = 0;
-    else if (n.is_string() && n.get<std::string>() == "solution") out.node = -1;
-    else if (!c.integer(s, "node", w, out.node, 0, 100000000)) return c.fail(w + ".node", "must be a CT node id, \"root\" or \"solution\"");
+    if (n.is_string() && n.get<std::string>() == "root")
+      out.node = 0;
+    else if (n.is_string() && n.get<std::string>() == "solution")
+      out.node = -1;
+    else if (!c.integer(s, "node", w, out.node, 0, 100000000))
+      return c.fail(w + ".node", "must be a CT node id, \"root\" or \"solution\"");
   }
   if (s.contains("time")) {
     if (!s["time"].is_number() || s["time"].get<double>() < 0) return c.fail(w + ".time", "must be a number >= 0");
     out.time = s["time"].get<double>();
   }
   std::optional<std::string> panel;
-  if (!c.opt_str(s, "panel", w, panel, {"inspector", "stats", "replay", "work", "sweep", "compare", "breakpoints"})) return false;
+  if (!c.opt_str(s, "panel", w, panel, {"inspector", "stats", "replay", "work", "sweep", "compare", "breakpoints"}))
+    return false;
   out.panel = panel.value_or("");
   if (!c.str(s, "sweep_r", w, out.sweep_r, false) || !c.str(s, "sweep_wh", w, out.sweep_wh, false)) return false;
   if (s.contains("split")) {
@@ -217,7 +237,8 @@ bool parse_step(Checker& c, const json& s, const std::string& w, LessonStep& out
     const json& a = s["cells"];
     if (!a.is_array()) return c.fail(w + ".cells", "must be an array of [row, col]");
     for (const json& x : a) {
-      if (!x.is_array() || x.size() != 2 || !x[0].is_number_integer() || !x[1].is_number_integer() || x[0].get<int>() < 0 || x[1].get<int>() < 0)
+      if (!x.is_array() || x.size() != 2 || !x[0].is_number_integer() || !x[1].is_number_integer() ||
+          x[0].get<int>() < 0 || x[1].get<int>() < 0)
         return c.fail(w + ".cells", "must be an array of [row, col]");
       out.cells.emplace_back(x[0].get<int>(), x[1].get<int>());
     }
@@ -238,8 +259,8 @@ bool valid_id(const std::string& id) {
 }  // namespace
 
 bool LessonExpect::empty() const {
-  return !status && !cost && !lb && !nodes && !infeasible_nodes && !bypass_nodes && stats.empty() && !node_cost && !node_lb && !node_conflicts && !node_status &&
-         !split_type && !split_cardinality && !children_cost;
+  return !status && !cost && !lb && !nodes && !infeasible_nodes && !bypass_nodes && stats.empty() && !node_cost &&
+         !node_lb && !node_conflicts && !node_status && !split_type && !split_cardinality && !children_cost;
 }
 
 bool parse_lesson(const std::string& text, const std::string& name, Lesson& out, std::string& error) {
@@ -256,15 +277,17 @@ bool parse_lesson(const std::string& text, const std::string& name, Lesson& out,
     error = name + ": " + (p == std::string::npos ? m : m.substr(p));
     return false;
   }
-  if (!c.keys(j, "lesson", {"id", "title", "summary", "steps"}) || !c.str(j, "id", "lesson", out.id, true) || !c.str(j, "title", "lesson", out.title, true) ||
-      !c.str(j, "summary", "lesson", out.summary, false)) {
+  if (!c.keys(j, "lesson", {"id", "title", "summary", "steps"}) || !c.str(j, "id", "lesson", out.id, true) ||
+      !c.str(j, "title", "lesson", out.title, true) || !c.str(j, "summary", "lesson", out.summary, false)) {
     error = c.error;
     return false;
   }
-  if (!valid_id(out.id)) return error = name + ": lesson.id: '" + out.id + "' must be 1-40 characters of a-z, 0-9 and '-'", false;
+  if (!valid_id(out.id))
+    return error = name + ": lesson.id: '" + out.id + "' must be 1-40 characters of a-z, 0-9 and '-'", false;
   if (!j.contains("steps") || !j["steps"].is_array()) return error = name + ": lesson.steps: required, an array", false;
   const size_t n = j["steps"].size();
-  if (n < 5 || n > 15) return error = name + ": lesson.steps: a lesson has 5 to 15 steps, this one " + std::to_string(n), false;
+  if (n < 5 || n > 15)
+    return error = name + ": lesson.steps: a lesson has 5 to 15 steps, this one " + std::to_string(n), false;
   for (size_t i = 0; i < n; ++i) {
     LessonStep s;
     if (!parse_step(c, j["steps"][i], "steps[" + std::to_string(i) + "]", s)) {
@@ -273,7 +296,8 @@ bool parse_lesson(const std::string& text, const std::string& name, Lesson& out,
     }
     out.steps.push_back(std::move(s));
   }
-  if (out.steps.front().instance.empty()) return error = name + ": steps[0].instance: the first step must name an instance", false;
+  if (out.steps.front().instance.empty())
+    return error = name + ": steps[0].instance: the first step must name an instance", false;
   // links inside this lesson must land on a step
   for (size_t i = 0; i < out.steps.size(); ++i)
     for (const MarkupToken& t : parse_markup(out.steps[i].text)) {
@@ -281,7 +305,9 @@ bool parse_lesson(const std::string& text, const std::string& name, Lesson& out,
       std::string lesson;
       int step = -1;
       if (!parse_link_target(t.target, lesson, step))
-        return error = name + ": steps[" + std::to_string(i) + "].text: link target '" + t.target + "' is not step:N, lesson:ID or lesson:ID/N", false;
+        return error = name + ": steps[" + std::to_string(i) + "].text: link target '" + t.target +
+                       "' is not step:N, lesson:ID or lesson:ID/N",
+               false;
       if (lesson.empty() && (step < 0 || step >= static_cast<int>(out.steps.size())))
         return error = name + ": steps[" + std::to_string(i) + "].text: link '" + t.target + "': no such step", false;
     }
@@ -332,8 +358,12 @@ std::vector<Lesson> load_lessons(const std::string& dir, std::vector<std::string
           int step = -1;
           if (t.kind != MarkupToken::Link || !parse_link_target(t.target, lesson, step) || lesson.empty()) continue;
           const auto it = std::find_if(out.begin(), out.end(), [&](const Lesson& x) { return x.id == lesson; });
-          if (it == out.end()) errors->push_back(l.file + ": steps[" + std::to_string(i) + "].text: link to unknown lesson '" + lesson + "'");
-          else if (step >= static_cast<int>(it->steps.size())) errors->push_back(l.file + ": steps[" + std::to_string(i) + "].text: link '" + t.target + "': no such step");
+          if (it == out.end())
+            errors->push_back(l.file + ": steps[" + std::to_string(i) + "].text: link to unknown lesson '" + lesson +
+                              "'");
+          else if (step >= static_cast<int>(it->steps.size()))
+            errors->push_back(l.file + ": steps[" + std::to_string(i) + "].text: link '" + t.target +
+                              "': no such step");
         }
   return out;
 }
@@ -352,29 +382,38 @@ std::string list_lessons_text(const std::vector<Lesson>& lessons) {
 std::string check_expectations(const LessonStep& step, Run& run) {
   const LessonExpect& e = step.expect;
   std::string out;
-  auto bad = [&](const std::string& what, const std::string& want, const std::string& got) { out += what + ": expected " + want + ", got " + got + "\n"; };
+  auto bad = [&](const std::string& what, const std::string& want, const std::string& got) {
+    out += what + ": expected " + want + ", got " + got + "\n";
+  };
   auto num = [&](const char* what, const std::optional<long long>& want, long long got) {
     if (want && *want != got) bad(what, std::to_string(*want), std::to_string(got));
   };
   if (!run.data) return "no run";
   const TraceData& d = *run.data;
-  if (e.status && *e.status != (d.finished ? to_string(d.result.status) : "unfinished")) bad("status", *e.status, d.finished ? to_string(d.result.status) : "unfinished");
+  if (e.status && *e.status != (d.finished ? to_string(d.result.status) : "unfinished"))
+    bad("status", *e.status, d.finished ? to_string(d.result.status) : "unfinished");
   num("cost", e.cost, d.result.stats.cost);
   num("lb", e.lb, d.result.stats.lb);
   num("nodes", e.nodes, run.nodes());
-  num("infeasible_nodes", e.infeasible_nodes, std::count_if(d.nodes.begin(), d.nodes.end(), [](const TraceNode& n) { return n.status == NodeStatus::Infeasible; }));
-  num("bypass_nodes", e.bypass_nodes, std::count_if(d.nodes.begin(), d.nodes.end(), [](const TraceNode& n) { return n.is_bypass; }));
+  num("infeasible_nodes", e.infeasible_nodes, std::count_if(d.nodes.begin(), d.nodes.end(), [](const TraceNode& n) {
+        return n.status == NodeStatus::Infeasible;
+      }));
+  num("bypass_nodes", e.bypass_nodes,
+      std::count_if(d.nodes.begin(), d.nodes.end(), [](const TraceNode& n) { return n.is_bypass; }));
   for (const auto& [f, v] : e.stats) num(("stats." + f).c_str(), v, stats_field(d.result.stats, f));
   const int id = run.cursor.node;
   if (!run.valid_node(id)) {
-    if (e.node_cost || e.node_lb || e.node_conflicts || e.node_status || e.split_type || e.split_cardinality || e.children_cost) out += "no node selected\n";
+    if (e.node_cost || e.node_lb || e.node_conflicts || e.node_status || e.split_type || e.split_cardinality ||
+        e.children_cost)
+      out += "no node selected\n";
     return out;
   }
   const TraceNode& n = d.nodes[id];
   num("node_cost", e.node_cost, n.cost);
   num("node_lb", e.node_lb, n.lb);
   num("node_conflicts", e.node_conflicts, static_cast<long long>(run.node_detail().conflicts.size()));
-  if (e.node_status && *e.node_status != node_status_name(n.status)) bad("node_status", *e.node_status, node_status_name(n.status));
+  if (e.node_status && *e.node_status != node_status_name(n.status))
+    bad("node_status", *e.node_status, node_status_name(n.status));
   const std::string type = n.has_split ? to_string(n.split.type) : "none";
   if (e.split_type && *e.split_type != type) bad("split_type", *e.split_type, type);
   if (e.split_cardinality) {
@@ -510,8 +549,8 @@ std::vector<MarkupToken> parse_markup(const std::string& text) {
       const size_t e = text.find('`', i + 1);
       words(MarkupToken::Code, text.substr(i + 1, e - i - 1));
       i = e + 1;
-    } else if (ch == '[' && text.find("](", i) != std::string::npos && text.find(')', text.find("](", i)) != std::string::npos &&
-               text.find("](", i) < text.find('\n', i)) {
+    } else if (ch == '[' && text.find("](", i) != std::string::npos &&
+               text.find(')', text.find("](", i)) != std::string::npos && text.find("](", i) < text.find('\n', i)) {
       flush();
       const size_t m = text.find("](", i), e = text.find(')', m);
       words(MarkupToken::Link, text.substr(i + 1, m - i - 1), text.substr(m + 2, e - m - 2));

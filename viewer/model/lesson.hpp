@@ -26,10 +26,10 @@ enum class QuestionKind : uint8_t { None, Choice, Agent, Cell, Node };
 struct LessonQuestion {
   QuestionKind kind = QuestionKind::None;
   std::string prompt;
-  std::vector<std::string> choices;  // Choice only
-  int answer = -1;                   // choice index, agent id or CT node id
+  std::vector<std::string> choices;      // Choice only
+  int answer = -1;                       // choice index, agent id or CT node id
   int answer_row = -1, answer_col = -1;  // Cell
-  std::string explain;               // one line, shown after an attempt
+  std::string explain;                   // one line, shown after an attempt
 };
 
 // What the solver's result must be; every field optional.
@@ -50,19 +50,19 @@ struct LessonStep {
   std::string title;
   std::string text;  // markup: **bold**, `code`, [label](step:N) or [label](lesson:ID) or [label](lesson:ID/N)
   // the state; an empty instance keeps the run the previous step showed
-  std::string instance;  // a bundled instance's name (maps/<name>.scen)
-  int k = -1;            // agents (-1: the instance's first suggested run's, else all)
-  std::string flags;     // solver flags as weecbs spells them ("" : the first suggested run's)
-  int node = -1;         // CT node (-1: the solution, else the root); "root" = 0, "solution" = -1
-  double time = -1;      // timestep (-1: 0)
-  int search = -1;       // a low-level search of the node (index into the node's searches), -1: none
-  long long pop = -1;    // its pop (-1: the last)
-  std::string panel;     // inspector (default), stats, replay, work, sweep, compare, breakpoints
-  std::string sweep_r, sweep_wh;  // the r sweep panel's lists (panel sweep)
-  int agent = -1;        // highlighted agent (the cursor's: its path on top, with time ticks)
-  std::vector<int> agents;  // further agents ringed on the map (e.g. the two of a conflict)
+  std::string instance;                    // a bundled instance's name (maps/<name>.scen)
+  int k = -1;                              // agents (-1: the instance's first suggested run's, else all)
+  std::string flags;                       // solver flags as weecbs spells them ("" : the first suggested run's)
+  int node = -1;                           // CT node (-1: the solution, else the root); "root" = 0, "solution" = -1
+  double time = -1;                        // timestep (-1: 0)
+  int search = -1;                         // a low-level search of the node (index into the node's searches), -1: none
+  long long pop = -1;                      // its pop (-1: the last)
+  std::string panel;                       // inspector (default), stats, replay, work, sweep, compare, breakpoints
+  std::string sweep_r, sweep_wh;           // the r sweep panel's lists (panel sweep)
+  int agent = -1;                          // highlighted agent (the cursor's: its path on top, with time ticks)
+  std::vector<int> agents;                 // further agents ringed on the map (e.g. the two of a conflict)
   std::vector<std::pair<int, int>> cells;  // highlighted cells (row, col)
-  bool split = false;    // highlight the node's split conflict: its time, its first agent, its cells
+  bool split = false;                      // highlight the node's split conflict: its time, its first agent, its cells
   LessonQuestion question;
   LessonExpect expect;
 };

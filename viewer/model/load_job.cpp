@@ -32,7 +32,8 @@ JobProgress LoadJob::progress() const {
   const uint64_t size = control_.size, bytes = control_.bytes;
   if (size > 0) p.fraction = static_cast<double>(std::min(bytes, size)) / static_cast<double>(size);
   char buf[64];
-  std::snprintf(buf, sizeof buf, "reading %.0f of %.0f MB", static_cast<double>(bytes) / 1e6, static_cast<double>(size) / 1e6);
+  std::snprintf(buf, sizeof buf, "reading %.0f of %.0f MB", static_cast<double>(bytes) / 1e6,
+                static_cast<double>(size) / 1e6);
   p.phase = done_ ? "done" : size > 0 ? buf : "reading";
   return p;
 }
@@ -40,7 +41,8 @@ JobProgress LoadJob::progress() const {
 std::unique_ptr<Run> LoadJob::take_run() {
   if (!done_ || !data_) return nullptr;
   std::string label = stem_of(path_);
-  if (label.size() > 6 && label.compare(label.size() - 6, 6, ".trace") == 0) label.resize(label.size() - 6);  // x.trace.json
+  if (label.size() > 6 && label.compare(label.size() - 6, 6, ".trace") == 0)
+    label.resize(label.size() - 6);  // x.trace.json
   auto run = make_run(std::move(data_), RunOrigin::TraceFile, path_, label);
   run->trace_json = path_;
   return run;

@@ -55,6 +55,8 @@ int sibling(const Run& run, int node, int step) {
 
 int root_of(const Run& run) { return run.nodes() > 0 ? 0 : -1; }
 
-int solution_of(const Run& run) { return run.data && run.valid_node(run.data->solution_node) ? run.data->solution_node : -1; }
+int solution_of(const Run& run) {
+  return run.data && run.valid_node(run.data->solution_node) ? run.data->solution_node : -1;
+}
 
 }  // namespace weecbs::viewer

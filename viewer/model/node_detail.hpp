@@ -19,12 +19,12 @@ struct NodeDetail {
   std::vector<std::span<const int32_t>> paths;  // by agent (empty span: not planned on this branch)
   std::vector<AgentBox> boxes;                  // bounding box of each path, for culling
   std::vector<int32_t> lbs;
-  std::vector<Conflict> conflicts;              // all conflicts among the node's paths
-  std::vector<Constraint> constraints;          // on the branch root..node
+  std::vector<Conflict> conflicts;                  // all conflicts among the node's paths
+  std::vector<Constraint> constraints;              // on the branch root..node
   std::vector<std::span<const int32_t>> old_paths;  // by agent: the parent's path of each replanned agent
-  std::vector<uint8_t> replanned;               // by agent: planned at this node
-  int32_t makespan = 0;                         // last time any agent moves
-  int64_t path_cells = 0;                       // total cells over all paths (draw budget)
+  std::vector<uint8_t> replanned;                   // by agent: planned at this node
+  int32_t makespan = 0;                             // last time any agent moves
+  int64_t path_cells = 0;                           // total cells over all paths (draw budget)
 };
 
 void build_node_detail(const TraceData& d, int node, NodeDetail& out);

@@ -56,7 +56,8 @@ std::string strip_scen_suffix(std::string stem) {
 
 }  // namespace
 
-std::string find_map_for_scen(const std::string& scen_path, const std::vector<std::string>& extra_dirs, std::vector<std::string>* tried) {
+std::string find_map_for_scen(const std::string& scen_path, const std::vector<std::string>& extra_dirs,
+                              std::vector<std::string>* tried) {
   const std::string dir = dir_of(scen_path);
   std::vector<std::string> names;
   if (std::string n = map_named_in(scen_path); !n.empty()) names.push_back(n);

@@ -12,7 +12,9 @@ void RecentFiles::add(const std::string& path) {
   if (items.size() > kMax) items.resize(kMax);
 }
 
-void RecentFiles::remove(const std::string& path) { items.erase(std::remove(items.begin(), items.end(), path), items.end()); }
+void RecentFiles::remove(const std::string& path) {
+  items.erase(std::remove(items.begin(), items.end(), path), items.end());
+}
 
 std::string RecentFiles::text() const {
   std::string s;

@@ -77,7 +77,9 @@ std::string open_key_text(const Policy& p) { return p.kind == LowLevelKind::WO ?
 
 namespace {
 
-uint64_t state_key(int32_t cell, int32_t t) { return static_cast<uint64_t>(static_cast<uint32_t>(cell)) << 32 | static_cast<uint32_t>(t); }
+uint64_t state_key(int32_t cell, int32_t t) {
+  return static_cast<uint64_t>(static_cast<uint32_t>(cell)) << 32 | static_cast<uint32_t>(t);
+}
 
 void reset(ReplayCache& R, const Run& run, int search) {
   const TraceData& d = *run.data;
@@ -199,7 +201,8 @@ const ReplayCache& replay_state(Run& run) {
   ReplayCache& R = run.replay;
   if (!run.data) return R;
   const TraceData& d = *run.data;
-  const int s = run.cursor.search >= 0 && run.cursor.search < static_cast<int>(d.searches.size()) ? run.cursor.search : -1;
+  const int s =
+      run.cursor.search >= 0 && run.cursor.search < static_cast<int>(d.searches.size()) ? run.cursor.search : -1;
   if (R.search != s || R.heat.size() != static_cast<size_t>(std::max(0, d.grid.cells()))) reset(R, run, s);
   if (s < 0) return R;
   const int64_t target = std::clamp<int64_t>(run.cursor.pop, -1, recorded_pops(d, s) - 1);
@@ -288,8 +291,10 @@ void advance_replay(Run& run, double dt) {
   p.carry -= static_cast<double>(steps);
   int64_t next = run.cursor.pop + steps;
   if (next >= n) {
-    if (p.loop) next = n > 0 ? next % n : -1;
-    else next = n - 1, p.playing = false;
+    if (p.loop)
+      next = n > 0 ? next % n : -1;
+    else
+      next = n - 1, p.playing = false;
   }
   const bool keep = p.playing;
   select_pop(run, next);

@@ -39,11 +39,11 @@ struct KeyParts {
   LowLevelKind kind = LowLevelKind::Focal;
   bool lexicographic = false;
   double g = 0, h = 0, c = 0;
-  double wh_h = 0;    // w_h * h (focal: h)
-  double wh_r_c = 0;  // w_h * r * c (wf with finite r; else 0)
-  double primary = 0;    // what FOCAL compares first: the sum, or c
-  double secondary = 0;  // the tie-break after c (lexicographic keys)
-  double f_open = 0;     // OPEN's key
+  double wh_h = 0;                        // w_h * h (focal: h)
+  double wh_r_c = 0;                      // w_h * r * c (wf with finite r; else 0)
+  double primary = 0;                     // what FOCAL compares first: the sum, or c
+  double secondary = 0;                   // the tie-break after c (lexicographic keys)
+  double f_open = 0;                      // OPEN's key
   double f_best = 0, w_f = 1, bound = 0;  // focal bound w_f * F_best
   double w_h = 1, r = 0;
 };
@@ -57,23 +57,23 @@ struct ReplayCache {
   std::vector<uint32_t> heat;    // by cell: pops at the cell so far
   std::vector<int32_t> touched;  // cells with heat > 0 (may hold a few zeros)
   uint32_t heat_max = 0;
-  int64_t heat_cells = 0;        // cells with heat > 0
+  int64_t heat_cells = 0;  // cells with heat > 0
 
   struct StateRef {
     uint64_t key;  // cell << 32 | t
     uint32_t pop;
     bool operator<(const StateRef& o) const { return key != o.key ? key < o.key : pop < o.pop; }
   };
-  std::vector<float> bound;          // by pop: the focal bound w_f * F_best (the plots)
-  std::vector<float> bound_max;      // by pop: its largest value so far (wo: F_best can fall, FOCAL keeps its nodes)
-  std::vector<float> g_wh_h;         // by pop: g + w_h * h of the popped node
-  std::vector<StateRef> states;      // the search's pops sorted by (cell, t): predecessor lookups
-  std::vector<Constraint> edge_cons; // the agent's edge constraints at the search's node
+  std::vector<float> bound;           // by pop: the focal bound w_f * F_best (the plots)
+  std::vector<float> bound_max;       // by pop: its largest value so far (wo: F_best can fall, FOCAL keeps its nodes)
+  std::vector<float> g_wh_h;          // by pop: g + w_h * h of the popped node
+  std::vector<StateRef> states;       // the search's pops sorted by (cell, t): predecessor lookups
+  std::vector<Constraint> edge_cons;  // the agent's edge constraints at the search's node
   int64_t trail_pop = -2;
-  std::vector<int32_t> trail;        // cells from the start to the popped node
-  std::vector<int64_t> trail_pops;   // the pops the trail steps through
+  std::vector<int32_t> trail;       // cells from the start to the popped node
+  std::vector<int64_t> trail_pops;  // the pops the trail steps through
   int ambiguous_steps = 0;
-  bool trail_complete = true;        // reached g = 0
+  bool trail_complete = true;  // reached g = 0
 };
 
 struct ReplayPlayback {

@@ -59,7 +59,8 @@ Instance Run::instance() const {
   return inst;
 }
 
-std::unique_ptr<Run> make_run(std::unique_ptr<TraceData> data, RunOrigin origin, std::string source_path, std::string label) {
+std::unique_ptr<Run> make_run(std::unique_ptr<TraceData> data, RunOrigin origin, std::string source_path,
+                              std::string label) {
   auto run = std::make_unique<Run>();
   run->data = std::move(data);
   run->origin = origin;
@@ -74,7 +75,8 @@ std::unique_ptr<Run> make_run(std::unique_ptr<TraceData> data, RunOrigin origin,
   run->sequence_pos.assign(n, -1);
   for (size_t i = 0; i < run->sequence.size(); ++i) run->sequence_pos[run->sequence[i]] = static_cast<int32_t>(i);
   run->on_solution_path.assign(n, 0);
-  for (int x = d.solution_node, guard = 0; x >= 0 && x < n && guard <= n; x = d.nodes[x].parent, ++guard) run->on_solution_path[x] = 1;
+  for (int x = d.solution_node, guard = 0; x >= 0 && x < n && guard <= n; x = d.nodes[x].parent, ++guard)
+    run->on_solution_path[x] = 1;
   run->folded.assign(n, 0);
   const int first = d.solution_node >= 0 && d.solution_node < n ? d.solution_node : (n > 0 ? 0 : -1);
   select_node(*run, first);

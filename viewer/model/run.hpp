@@ -28,17 +28,17 @@ struct Playback {
 };
 
 struct Run {
-  std::string label;         // short name for titles and export file names
+  std::string label;  // short name for titles and export file names
   RunOrigin origin = RunOrigin::TraceFile;
-  std::string source_path;   // the trace file, or the scen that was solved
-  std::string map_path;      // the map that was solved (Solve only)
+  std::string source_path;  // the trace file, or the scen that was solved
+  std::string map_path;     // the map that was solved (Solve only)
   std::unique_ptr<TraceData> data;
-  std::string trace_json;    // a JSON trace of this run on disk ("" if none): for export
+  std::string trace_json;           // a JSON trace of this run on disk ("" if none): for export
   bool trace_json_is_temp = false;  // ours to delete when the run closes
 
   // derived once
-  std::vector<int32_t> sequence;      // expansion order, then the solution node (the n/p keys walk it)
-  std::vector<int32_t> sequence_pos;  // by node: position in `sequence` (-1: never chosen)
+  std::vector<int32_t> sequence;          // expansion order, then the solution node (the n/p keys walk it)
+  std::vector<int32_t> sequence_pos;      // by node: position in `sequence` (-1: never chosen)
   std::vector<uint8_t> on_solution_path;  // by node: an ancestor-or-self of the solution
 
   // derived on change
@@ -63,17 +63,18 @@ struct Run {
 
   int nodes() const { return data ? static_cast<int>(data->nodes.size()) : 0; }
   bool valid_node(int id) const { return id >= 0 && id < nodes(); }
-  const TreeLayout& tree();                 // rebuilds the layout if folds changed
-  const NodeDetail& node_detail();          // rebuilds if the selection changed
-  const WorkSeries& work_series() const;    // timeline and work-balance series
+  const TreeLayout& tree();               // rebuilds the layout if folds changed
+  const NodeDetail& node_detail();        // rebuilds if the selection changed
+  const WorkSeries& work_series() const;  // timeline and work-balance series
   void toggle_fold(int id);
-  void unfold_to(int id);                   // unfold every ancestor so `id` is visible
-  Instance instance() const;                // the run's instance, to solve it again
+  void unfold_to(int id);     // unfold every ancestor so `id` is visible
+  Instance instance() const;  // the run's instance, to solve it again
 };
 
 // Wraps a trace model as a run: derived indices, initial selection (the solution node if
 // any, else the root).
-std::unique_ptr<Run> make_run(std::unique_ptr<TraceData> data, RunOrigin origin, std::string source_path, std::string label);
+std::unique_ptr<Run> make_run(std::unique_ptr<TraceData> data, RunOrigin origin, std::string source_path,
+                              std::string label);
 
 // Selects a CT node: moves the cursor (search and pop reset; select_search picks one), keeps t within the new
 // node's plan, unfolds ancestors so the node is visible in the tree.

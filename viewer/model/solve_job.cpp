@@ -80,7 +80,9 @@ void SolveJob::snapshot(bool force) {
   snap_.stats = solver_->stats();
   snap_.nodes = static_cast<int64_t>(data_->nodes.size());
   snap_.pops = data_->total_pops_recorded();
-  snap_.phase = ended_ ? "done" : paused_ ? "paused: " + hit_.why : (snap_.stats.hl_generated > 0 ? "searching the CT" : "preprocessing and root");
+  snap_.phase = ended_    ? "done"
+                : paused_ ? "paused: " + hit_.why
+                          : (snap_.stats.hl_generated > 0 ? "searching the CT" : "preprocessing and root");
 }
 
 JobProgress SolveJob::progress() const {

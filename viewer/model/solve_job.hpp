@@ -22,11 +22,11 @@ namespace weecbs::viewer {
 struct SolveRequest {
   Instance instance;
   SolverOptions options;
-  long long trace_pops = -1;        // pops recorded per search (-1 all)
-  long long trace_max_events = -1;  // cap on recorded events (-1 none)
-  std::string label;                // run label
-  std::string source_path;          // the scen (for the run's origin)
-  std::string json_path;            // tee the JSON trace here ("" = no JSON)
+  long long trace_pops = -1;            // pops recorded per search (-1 all)
+  long long trace_max_events = -1;      // cap on recorded events (-1 none)
+  std::string label;                    // run label
+  std::string source_path;              // the scen (for the run's origin)
+  std::string json_path;                // tee the JSON trace here ("" = no JSON)
   std::vector<Breakpoint> breakpoints;  // run until one fires: the job pauses (see paused())
 };
 

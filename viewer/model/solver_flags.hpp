@@ -10,9 +10,9 @@
 
 namespace weecbs::viewer {
 
-using weecbs::SolverFlags;
-using weecbs::parse_solver_flags;
 using weecbs::flags_text;
+using weecbs::parse_solver_flags;
+using weecbs::SolverFlags;
 
 // A flag line ("--high-level ecbs -w 2") split at white space.
 std::vector<std::string> split_flags(const std::string& line);

@@ -1,8 +1,8 @@
 #include "model/sweep.hpp"
 
 #include "weecbs/error.hpp"
-#include "weecbs/stats_csv.hpp"
 #include "weecbs/numbers.hpp"
+#include "weecbs/stats_csv.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -33,7 +33,8 @@ bool parse_number_list(const std::string& text, bool allow_inf, std::vector<doub
       } else {
         char* end = nullptr;
         const double v = std::strtod(item.c_str(), &end);
-        if (end != item.c_str() + item.size() || !std::isfinite(v)) return error = "'" + item + "' is not a number", false;
+        if (end != item.c_str() + item.size() || !std::isfinite(v))
+          return error = "'" + item + "' is not a number", false;
         out.push_back(v);
       }
     }
@@ -57,7 +58,8 @@ SweepJob::SweepJob(SweepRequest req) : req_(std::move(req)), start_(std::chrono:
     }
   if (req_.adaptive)
     for (double wh : req_.whs)
-      settings_.push_back({LowLevelKind::WF, std::numeric_limits<double>::infinity(), wh, "r=adaptive" + (req_.whs.size() > 1 ? " w_h=" + num(wh) : std::string()), true});
+      settings_.push_back({LowLevelKind::WF, std::numeric_limits<double>::infinity(), wh,
+                           "r=adaptive" + (req_.whs.size() > 1 ? " w_h=" + num(wh) : std::string()), true});
   if (settings_.empty()) throw UsageError("the sweep has no settings");
   for (const SweepSetting& s : settings_) {
     SolverOptions o = req_.base;
@@ -122,7 +124,9 @@ int SweepJob::current() const {
   return current_;
 }
 
-double SweepJob::elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+double SweepJob::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
 
 double speedup(const std::vector<SweepRow>& rows, size_t i) {
   if (rows.empty() || i >= rows.size() || !rows[0].done || !rows[i].done) return 0;
@@ -137,10 +141,13 @@ std::string sweep_csv(const SweepRequest& req, const std::vector<SweepRow>& rows
     const SweepRow& r = rows[i];
     if (!r.done) continue;
     SolverOptions o = req.base;
-    o.policy.kind = r.setting.kind, o.policy.r = r.setting.r, o.policy.w_h = r.setting.w_h, o.policy.r_adaptive = r.setting.r_adaptive;
+    o.policy.kind = r.setting.kind, o.policy.r = r.setting.r, o.policy.w_h = r.setting.w_h,
+    o.policy.r_adaptive = r.setting.r_adaptive;
     char extra[64];
-    std::snprintf(extra, sizeof extra, ",%.1f,%.3f", r.stats.ll_calls ? static_cast<double>(r.stats.ll_expanded) / static_cast<double>(r.stats.ll_calls) : 0.0,
-                  speedup(rows, i));
+    std::snprintf(
+        extra, sizeof extra, ",%.1f,%.3f",
+        r.stats.ll_calls ? static_cast<double>(r.stats.ll_expanded) / static_cast<double>(r.stats.ll_calls) : 0.0,
+        speedup(rows, i));
     out += stats_csv_row(req.map_name, req.scen_name, req.instance.agents(), o, r.stats) + extra + "\n";
   }
   return out;

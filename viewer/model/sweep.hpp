@@ -22,7 +22,7 @@ namespace weecbs::viewer {
 struct SweepSetting {
   LowLevelKind kind = LowLevelKind::WF;
   double r = 0, w_h = 1;
-  std::string label;  // "r=4" / "r=4 w_h=2" / "EECBS" / "r=adaptive"
+  std::string label;        // "r=4" / "r=4 w_h=2" / "EECBS" / "r=adaptive"
   bool r_adaptive = false;  // --r adaptive: the solver picks r per low-level search
 };
 
@@ -38,8 +38,8 @@ struct SweepRequest {
   SolverOptions base;  // high level, w_so, target counting, limits, reasoning flags
   std::vector<double> rs{std::numeric_limits<double>::infinity(), 16, 8, 4, 2};
   std::vector<double> whs{4};
-  bool baseline = true;  // a first row with the standard low level (focal, w_h = 1): EECBS
-  bool adaptive = true;  // a last row per w_h with --r adaptive
+  bool baseline = true;             // a first row with the standard low level (focal, w_h = 1): EECBS
+  bool adaptive = true;             // a last row per w_h with --r adaptive
   std::string map_name, scen_name;  // for the CSV
 };
 

@@ -111,8 +111,10 @@ void build_tree_layout(const TraceData& d, const std::vector<uint8_t>& folded, T
   std::vector<int32_t> par(n + 1, -1);
   for (int i = 0; i < n; ++i) {
     const int p = d.nodes[i].parent;
-    if (p >= 0 && p < n && p != i) par[i] = p;
-    else out.roots.push_back(i);
+    if (p >= 0 && p < n && p != i)
+      par[i] = p;
+    else
+      out.roots.push_back(i);
   }
   // Children as recorded (generation order); a child listed under a wrong parent is ignored.
   auto children_of = [&](int v, auto&& fn) {

@@ -24,7 +24,8 @@ void build_work(const Run& run, WorkSeries& w) {
   for (int s = 0; s < ns; ++s) {
     const int n = d.searches[s].node;
     int phase = running;
-    if (n == 0) phase = -1;
+    if (n == 0)
+      phase = -1;
     else if (n > 0 && n < nn) {
       const int p = d.nodes[n].parent;
       if (p >= 0 && p < nn && run.sequence_pos[p] >= 0) phase = run.sequence_pos[p];
@@ -63,7 +64,8 @@ void build_work(const Run& run, WorkSeries& w) {
     w.pops_per_call[s] = static_cast<float>(e);
     if (x.pop_count > 0) {
       const uint64_t last = x.pop_begin + x.pop_count - 1;
-      if (last < d.pops.size()) w.open_end[s] = static_cast<float>(d.pops.open[last]), w.focal_end[s] = static_cast<float>(d.pops.focal[last]);
+      if (last < d.pops.size())
+        w.open_end[s] = static_cast<float>(d.pops.open[last]), w.focal_end[s] = static_cast<float>(d.pops.focal[last]);
     }
     const size_t ph = static_cast<size_t>(std::clamp(w.search_phase[s], -1, S - 1) + 1);
     pops_in_phase[ph] += e;
@@ -112,8 +114,10 @@ void build_work(const Run& run, WorkSeries& w) {
     for (int n : enters[static_cast<size_t>(e)]) open.push({static_cast<double>(d.nodes[n].lb + d.nodes[n].h), n});
     while (!open.empty()) {
       const int pos = run.sequence_pos[open.top().second];
-      if (pos >= 0 && pos < e) open.pop();  // chosen before: no longer open
-      else break;
+      if (pos >= 0 && pos < e)
+        open.pop();  // chosen before: no longer open
+      else
+        break;
     }
     if (!open.empty()) last_lb = static_cast<float>(open.top().first);
     w.lb[e] = last_lb;

@@ -31,16 +31,16 @@ struct WorkSeries {
   std::vector<int32_t> choice_item;  // by sequence position: index in timeline
 
   // by sequence position (x of the "over expansions" plots)
-  std::vector<float> cum_pops;   // LL pops (all, not only the recorded ones) so far, this choice's searches included
-  std::vector<float> calls;      // LL calls made after this choice (its children's searches)
-  std::vector<float> cost;       // the chosen node's sum of costs
-  std::vector<float> f;          // its f = LB + h
-  std::vector<float> lb;         // the run's LB at the choice: min f over the CT nodes still open
+  std::vector<float> cum_pops;  // LL pops (all, not only the recorded ones) so far, this choice's searches included
+  std::vector<float> calls;     // LL calls made after this choice (its children's searches)
+  std::vector<float> cost;      // the chosen node's sum of costs
+  std::vector<float> f;         // its f = LB + h
+  std::vector<float> lb;        // the run's LB at the choice: min f over the CT nodes still open
   // by search id (x of the "per low-level call" plots)
-  std::vector<float> pops_per_call;  // pops (expanded) of each search
+  std::vector<float> pops_per_call;        // pops (expanded) of each search
   std::vector<float> open_end, focal_end;  // OPEN and FOCAL sizes at its last recorded pop
-  std::vector<float> r_per_call;  // wf's r of each search (inf as kRInf); empty when no search recorded one
-  std::vector<float> ct_per_call; // CT expansions made before each search
+  std::vector<float> r_per_call;           // wf's r of each search (inf as kRInf); empty when no search recorded one
+  std::vector<float> ct_per_call;          // CT expansions made before each search
   static constexpr float kRInf = 64;
   int64_t total_pops = 0, root_pops = 0;
   int64_t max_pops = 0;
@@ -51,6 +51,8 @@ void build_work(const Run& run, WorkSeries& out);
 
 // The run's frontier LB rule, shared with the live breakpoint scanner: a node is open from
 // the choice after its parent's (the root from the start) until it is chosen itself.
-inline bool enters_frontier(const TraceNode& n) { return n.recorded && n.status != NodeStatus::Infeasible && n.status != NodeStatus::Discarded; }
+inline bool enters_frontier(const TraceNode& n) {
+  return n.recorded && n.status != NodeStatus::Infeasible && n.status != NodeStatus::Discarded;
+}
 
 }  // namespace weecbs::viewer

@@ -15,7 +15,7 @@ namespace {
 // Asynchronous and permission-gated: a failure only means the OS clipboard misses it.
 EM_JS(void, weecbs_js_copy, (const char* text), {
   try {
-    if (navigator.clipboard) navigator.clipboard.writeText(UTF8ToString(text)).catch(function() {});
+    if (navigator.clipboard) navigator.clipboard.writeText(UTF8ToString(text)).catch(function(){});
   } catch (e) {}
 });
 

@@ -26,8 +26,7 @@ bool load_fonts(float scale) {
     loaded = io.Fonts->AddFontFromFileTTF(default_font_path(), kBaseFontSize * scale) != nullptr;
   }
   if (!loaded) {
-    std::fprintf(stderr, "weecbs-viewer: font %s not found, using ImGui's built-in font\n",
-                 default_font_path());
+    std::fprintf(stderr, "weecbs-viewer: font %s not found, using ImGui's built-in font\n", default_font_path());
     ImFontConfig cfg;
     cfg.SizePixels = 13.0f * scale;
     io.Fonts->AddFontDefault(&cfg);

@@ -46,8 +46,9 @@ std::string frame_stats_json(bool reset) {
   std::snprintf(buf, sizeof buf,
                 "{\"frames\":%lld,\"mean_ms\":%.3f,\"p50_ms\":%.3f,\"p95_ms\":%.3f,\"p99_ms\":%.3f,\"max_ms\":%.3f,"
                 "\"over_50ms\":%lld,\"over_100ms\":%lld,\"steps\":%lld,\"max_step_ms\":%.3f,\"max_pump_ms\":%.3f}",
-                f.count, f.count ? f.sum / static_cast<double>(f.count) : 0.0, quantile(f.ms, 0.5), quantile(f.ms, 0.95),
-                quantile(f.ms, 0.99), f.max, f.over50, f.over100, w.steps, w.max_step_ms, w.max_pump_ms);
+                f.count, f.count ? f.sum / static_cast<double>(f.count) : 0.0, quantile(f.ms, 0.5),
+                quantile(f.ms, 0.95), quantile(f.ms, 0.99), f.max, f.over50, f.over100, w.steps, w.max_step_ms,
+                w.max_pump_ms);
   if (reset) {
     f = Frames{};
     reset_worker_stats();

@@ -33,9 +33,9 @@ struct Host {
 
 // Callbacks the platform drives; the app fills them in main.
 struct Hooks {
-  std::function<void()> frame;                                 // draw ImGui (between NewFrame/Render)
+  std::function<void()> frame;                                   // draw ImGui (between NewFrame/Render)
   std::function<bool(const std::string& path)> on_file_dropped;  // drop, picker or CLI
-  std::function<std::string()> state_json;                     // test hook / debugging dump
+  std::function<std::string()> state_json;                       // test hook / debugging dump
   // The page's commands (buttons, tests): "export trace", "cancel", ... (viewer/app_link.hpp).
   std::function<bool(const std::string& command)> command;
   // Shareable links (the web page's URL hash, docs/platform.md): open one (at start and on

@@ -13,11 +13,9 @@ std::string encode_png(const Image& image) {
     return {};
   std::string out;
   auto append = [](void* ctx, void* data, int size) {
-    static_cast<std::string*>(ctx)->append(static_cast<const char*>(data),
-                                          static_cast<std::size_t>(size));
+    static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
   };
-  if (!stbi_write_png_to_func(append, &out, image.width, image.height, 4, image.rgba.data(),
-                              image.width * 4))
+  if (!stbi_write_png_to_func(append, &out, image.width, image.height, 4, image.rgba.data(), image.width * 4))
     return {};
   return out;
 }

@@ -13,7 +13,8 @@ ImVec2 g_display{0, 0};
 
 std::string size_line(ImVec2 d) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "; weecbs display %dx%d\n", static_cast<int>(std::lround(d.x)), static_cast<int>(std::lround(d.y)));
+  std::snprintf(buf, sizeof buf, "; weecbs display %dx%d\n", static_cast<int>(std::lround(d.x)),
+                static_cast<int>(std::lround(d.y)));
   return buf;
 }
 

@@ -17,9 +17,9 @@
 #include <imgui_impl_sdl.h>
 
 #include <cfloat>
-#include <cstdlib>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 
 #ifdef __EMSCRIPTEN__
 #include <emscripten.h>
@@ -27,7 +27,7 @@
 // The URL hash (without '#') at start, and the page's hash setter (web/weecbs.js debounces it
 // and uses history.replaceState: no history entry, no hashchange event).
 EM_JS(char*, weecbs_js_initial_hash, (), {
-  const raw = (window.location.hash || "").replace(/^#/, "");
+  const raw = (window.location.hash || "").replace(/ ^# /, "");
   const n = lengthBytesUTF8(raw) + 1;
   const p = _malloc(n);
   stringToUTF8(raw, p, n);
@@ -61,12 +61,9 @@ Loop& loop() {
 void handle_event(Loop& l, const SDL_Event& e) {
   ImGui_ImplSDL2_ProcessEvent(&e);
   switch (e.type) {
-    case SDL_QUIT:
-      l.running = false;
-      break;
+    case SDL_QUIT: l.running = false; break;
     case SDL_WINDOWEVENT:
-      if (e.window.event == SDL_WINDOWEVENT_CLOSE &&
-          e.window.windowID == SDL_GetWindowID(l.window.sdl))
+      if (e.window.event == SDL_WINDOWEVENT_CLOSE && e.window.windowID == SDL_GetWindowID(l.window.sdl))
         l.running = false;
       break;
     case SDL_DROPFILE:  // native only: the web glue calls weecbs_open_file instead
@@ -75,8 +72,7 @@ void handle_event(Loop& l, const SDL_Event& e) {
         SDL_free(e.drop.file);
       }
       break;
-    default:
-      break;
+    default: break;
   }
 }
 
@@ -162,9 +158,7 @@ void step() {
 
 Host host() {
   Host h;
-  h.save_file = [](const std::string& name, std::string_view bytes) {
-    return save_file(name, bytes);
-  };
+  h.save_file = [](const std::string& name, std::string_view bytes) { return save_file(name, bytes); };
   h.request_screenshot = [](const std::string& name) { loop().screenshot_request = name; };
 #ifndef __EMSCRIPTEN__
   h.quit = [] { loop().running = false; };  // the web page has no "quit": leave it empty there

@@ -10,7 +10,7 @@ namespace weecbs::platform {
 
 struct WindowConfig {
   std::string title = "weecbs viewer";
-  int width = 0;   // logical pixels, 0: most of the screen (natively); on the web the canvas CSS size wins
+  int width = 0;  // logical pixels, 0: most of the screen (natively); on the web the canvas CSS size wins
   int height = 0;
   std::optional<std::string> screenshot;  // PNG written at the end of frame `frames`
   std::optional<int> frames;              // quit after this many frames (native)

@@ -21,7 +21,7 @@ namespace weecbs::platform {
 EM_JS(char*, weecbs_js_load_setting, (const char* key), {
   try {
     const v = window.localStorage.getItem("weecbs:" + UTF8ToString(key));
-    if (v === null) return 0;
+    if (v == = null) return 0;
     const n = lengthBytesUTF8(v) + 1;
     const p = _malloc(n);
     stringToUTF8(v, p, n);

@@ -81,9 +81,12 @@ EMSCRIPTEN_KEEPALIVE const char* weecbs_build_info() {
     return std::string(s ? s : "");
   };
   char buf[512];
-  std::snprintf(buf, sizeof buf, "{\"imdrawidx_bytes\":%d,\"gl_version\":\"%s\",\"glsl_version\":\"%s\",\"heap_mb\":%.1f,\"heap_max_mb\":%.1f}",
-                static_cast<int>(sizeof(ImDrawIdx)), str(GL_VERSION).c_str(), str(GL_SHADING_LANGUAGE_VERSION).c_str(),
-                static_cast<double>(emscripten_get_heap_size()) / 1048576.0, static_cast<double>(emscripten_get_heap_max()) / 1048576.0);
+  std::snprintf(
+      buf, sizeof buf,
+      "{\"imdrawidx_bytes\":%d,\"gl_version\":\"%s\",\"glsl_version\":\"%s\",\"heap_mb\":%.1f,\"heap_max_mb\":%.1f}",
+      static_cast<int>(sizeof(ImDrawIdx)), str(GL_VERSION).c_str(), str(GL_SHADING_LANGUAGE_VERSION).c_str(),
+      static_cast<double>(emscripten_get_heap_size()) / 1048576.0,
+      static_cast<double>(emscripten_get_heap_max()) / 1048576.0);
   json = buf;
   return json.c_str();
 }

@@ -30,12 +30,13 @@ EMSCRIPTEN_KEEPALIVE const char* weecbs_bench_solve(const char* map, const char*
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const Stats& s = solver.stats();
     char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "{\"status\":\"%s\",\"cost\":%lld,\"lb\":%lld,\"runtime_s\":%.6f,\"preprocess_s\":%.6f,\"wall_s\":%.6f,"
-                  "\"hl_expanded\":%lld,\"hl_generated\":%lld,\"ll_calls\":%lld,\"ll_expanded\":%lld}",
-                  to_string(s.status), static_cast<long long>(s.cost), static_cast<long long>(s.lb), s.runtime_s, s.preprocess_s, wall,
-                  static_cast<long long>(s.hl_expanded), static_cast<long long>(s.hl_generated), static_cast<long long>(s.ll_calls),
-                  static_cast<long long>(s.ll_expanded));
+    std::snprintf(
+        buf, sizeof buf,
+        "{\"status\":\"%s\",\"cost\":%lld,\"lb\":%lld,\"runtime_s\":%.6f,\"preprocess_s\":%.6f,\"wall_s\":%.6f,"
+        "\"hl_expanded\":%lld,\"hl_generated\":%lld,\"ll_calls\":%lld,\"ll_expanded\":%lld}",
+        to_string(s.status), static_cast<long long>(s.cost), static_cast<long long>(s.lb), s.runtime_s, s.preprocess_s,
+        wall, static_cast<long long>(s.hl_expanded), static_cast<long long>(s.hl_generated),
+        static_cast<long long>(s.ll_calls), static_cast<long long>(s.ll_expanded));
     out = buf;
   } catch (const std::exception& e) {
     std::string msg = e.what();

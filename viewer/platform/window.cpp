@@ -4,11 +4,11 @@
 #include "fonts.hpp"
 #include "texture.hpp"
 
-#include <algorithm>
 #include <SDL.h>
 #include <imgui.h>
 #include <imgui_impl_opengl3.h>
 #include <imgui_impl_sdl.h>
+#include <algorithm>
 
 #include <cmath>
 #include <cstdio>
@@ -45,16 +45,14 @@ bool open_window(Window& w, const std::string& title, int width, int height) {
   SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
   SDL_GL_SetAttribute(SDL_GL_DEPTH_SIZE, 0);
   SDL_GL_SetAttribute(SDL_GL_STENCIL_SIZE, 0);
-  const auto flags = static_cast<SDL_WindowFlags>(SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE |
-                                                  SDL_WINDOW_ALLOW_HIGHDPI);
+  const auto flags = static_cast<SDL_WindowFlags>(SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI);
   if (width <= 0 || height <= 0) {  // follow the screen: 90% of its usable area, 1280x800 if unknown
     SDL_Rect r{0, 0, 0, 0};
     const bool known = SDL_GetDisplayUsableBounds(0, &r) == 0 && r.w > 0 && r.h > 0;
     width = known ? std::max(640, r.w * 9 / 10) : 1280;
     height = known ? std::max(480, r.h * 9 / 10) : 800;
   }
-  w.sdl = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width,
-                           height, flags);
+  w.sdl = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width, height, flags);
   if (!w.sdl) {
     std::fprintf(stderr, "weecbs-viewer: SDL_CreateWindow failed: %s\n", SDL_GetError());
     SDL_Quit();
@@ -96,9 +94,7 @@ void close_window(Window& w) {
   w = Window{};
 }
 
-void drawable_size(const Window& w, int& width, int& height) {
-  SDL_GL_GetDrawableSize(w.sdl, &width, &height);
-}
+void drawable_size(const Window& w, int& width, int& height) { SDL_GL_GetDrawableSize(w.sdl, &width, &height); }
 
 float framebuffer_scale(const Window& w) {
   int ww = 0, wh = 0, dw = 0, dh = 0;

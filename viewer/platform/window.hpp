@@ -10,8 +10,8 @@ namespace weecbs::platform {
 
 struct Window {
   SDL_Window* sdl = nullptr;
-  void* gl = nullptr;        // SDL_GLContext
-  float font_scale = 0.0f;   // scale the font atlas was built for
+  void* gl = nullptr;       // SDL_GLContext
+  float font_scale = 0.0f;  // scale the font atlas was built for
 };
 
 // Creates SDL video, the window (resizable, high-DPI), the GL context, the ImGui context and

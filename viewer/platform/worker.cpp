@@ -43,8 +43,7 @@ void Worker::pump(double budget_s) {
 
 void Worker::join() {
   // No thread to wait for: finish the remaining steps here.
-  while (busy_ && step_ && step_()) {
-  }
+  while (busy_ && step_ && step_()) {}
   busy_ = false;
   step_ = nullptr;
 }
@@ -56,8 +55,7 @@ void Worker::start(std::function<bool()> step) {
   step_ = std::move(step);
   busy_ = true;
   thread_ = std::thread([this] {
-    while (step_()) {
-    }
+    while (step_()) {}
     busy_ = false;
   });
 }

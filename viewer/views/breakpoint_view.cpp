@@ -35,7 +35,8 @@ void edit_draft(Breakpoint& b, int agents) {
   int kind = static_cast<int>(b.kind);
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 13);
   ImGui::Combo("##kind", &kind,
-               "an agent gets constrained\0a search exceeds N pops\0a split on a conflict type\0the chosen node's cost rises\0the LB rises\0"
+               "an agent gets constrained\0a search exceeds N pops\0a split on a conflict type\0the chosen node's cost "
+               "rises\0the LB rises\0"
                "a node is chosen from a queue\0");
   b.kind = static_cast<BreakKind>(kind);
   ImGui::SameLine();
@@ -110,7 +111,8 @@ BreakActions draw_breakpoint_view(BreakUi& ui, Run* run, const SolveJob* paused,
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("b: from the cursor on (CT node, search, pop)");
     ImGui::SameLine();
     ImGui::Text("%zu hits in %s", hits.size(), run->label.c_str());
-    const float h = std::max(ImGui::GetTextLineHeightWithSpacing() * 3, ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing() * 3.2f);
+    const float h = std::max(ImGui::GetTextLineHeightWithSpacing() * 3,
+                             ImGui::GetContentRegionAvail().y - ImGui::GetFrameHeightWithSpacing() * 3.2f);
     if (ImGui::BeginChild("##hits", ImVec2(0, h), true)) {
       ImGuiListClipper clip;
       clip.Begin(static_cast<int>(hits.size()));

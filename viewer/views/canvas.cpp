@@ -12,7 +12,9 @@ CanvasFrame canvas(const char* id, PanZoom& pz) {
   size.x = std::max(size.x, 32.0f);
   size.y = std::max(size.y, 32.0f);
   f.max = ImVec2(f.min.x + size.x, f.min.y + size.y);
-  ImGui::InvisibleButton(id, size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
+  ImGui::InvisibleButton(
+      id, size,
+      ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
   const ImGuiIO& io = ImGui::GetIO();
   f.hovered = ImGui::IsItemHovered();
   f.mouse = io.MousePos;
@@ -26,7 +28,8 @@ CanvasFrame canvas(const char* id, PanZoom& pz) {
   const bool still = io.MouseDragMaxDistanceSqr[0] < 16.0f;
   f.clicked = f.hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Left) && still;
   f.double_clicked = f.hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left);
-  f.right_clicked = f.hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Right) && io.MouseDragMaxDistanceSqr[1] < 16.0f;
+  f.right_clicked =
+      f.hovered && ImGui::IsMouseReleased(ImGuiMouseButton_Right) && io.MouseDragMaxDistanceSqr[1] < 16.0f;
   if (f.hovered && io.MouseWheel != 0.0f) {
     const float k = std::pow(1.2f, io.MouseWheel);
     const float wx = pz.world_x(f.min, f.mouse.x), wy = pz.world_y(f.min, f.mouse.y);
@@ -39,7 +42,8 @@ CanvasFrame canvas(const char* id, PanZoom& pz) {
   return f;
 }
 
-void fit(PanZoom& pz, ImVec2 size, float x0, float y0, float x1, float y1, bool same_scale, float margin, float max_scale_x, float max_scale_y) {
+void fit(PanZoom& pz, ImVec2 size, float x0, float y0, float x1, float y1, bool same_scale, float margin,
+         float max_scale_x, float max_scale_y) {
   const float w = std::max(1e-3f, x1 - x0), h = std::max(1e-3f, y1 - y0);
   const float aw = std::max(8.0f, size.x - 2 * margin), ah = std::max(8.0f, size.y - 2 * margin);
   pz.sx = std::clamp(aw / w, pz.min_scale, max_scale_x);

@@ -21,7 +21,9 @@ constexpr ImU32 kDiverge = IM_COL32(240, 60, 60, 255);
 ImU32 side_color(Side s) { return s == Side::Both ? kShared : s == Side::OnlyA ? kOnlyA : kOnlyB; }
 
 void summary_table(const Comparison& c) {
-  if (!ImGui::BeginTable("##cmp", 3, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_RowBg)) return;
+  if (!ImGui::BeginTable("##cmp", 3,
+                         ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_RowBg))
+    return;
   ImGui::TableSetupColumn("");
   ImGui::TableSetupColumn("A");
   ImGui::TableSetupColumn("B");
@@ -96,7 +98,8 @@ void draw_merged(CompareUi& ui) {
   ui.drawn = 0;
   // edges, then nodes; nodes closer than 2 px in a row merge (as in the CT view)
   for (int pass = 0; pass < 2; ++pass)
-    for (int dep = pass == 0 ? std::max(1, d0) : d0; dep <= d1 + (pass == 0 ? 1 : 0) && dep < static_cast<int>(L.rows.size()); dep += row_step) {
+    for (int dep = pass == 0 ? std::max(1, d0) : d0;
+         dep <= d1 + (pass == 0 ? 1 : 0) && dep < static_cast<int>(L.rows.size()); dep += row_step) {
       const TreeRow& row = L.rows[dep];
       float last = -1e30f;
       const float lo = pass == 0 ? wx0 - widen : wx0, hi = pass == 0 ? wx1 + widen : wx1;
@@ -110,7 +113,9 @@ void draw_merged(CompareUi& ui) {
         const ImU32 col = side_color(c.side[id]);
         if (pass == 0) {
           const int par = M.nodes[id].parent;
-          if (par >= 0 && L.shown(par)) dl->AddLine(pz.to_screen(o, L.x[par], static_cast<float>(L.depth[par])), p, with_alpha(col, 150), c.side[id] == Side::Both ? 1.5f : 1.0f);
+          if (par >= 0 && L.shown(par))
+            dl->AddLine(pz.to_screen(o, L.x[par], static_cast<float>(L.depth[par])), p, with_alpha(col, 150),
+                        c.side[id] == Side::Both ? 1.5f : 1.0f);
           continue;
         }
         ++ui.drawn;
@@ -122,7 +127,8 @@ void draw_merged(CompareUi& ui) {
         }
         if (c.diverges[id]) dl->AddCircle(p, r + 3, kDiverge, 0, 2);
         const int x = c.m_a[id], y = c.m_b[id];
-        if ((x >= 0 && x == c.a->data->solution_node) || (y >= 0 && y == c.b->data->solution_node)) dl->AddCircle(p, r + 5.5f, colors::kSolution, 0, 1.5f);
+        if ((x >= 0 && x == c.a->data->solution_node) || (y >= 0 && y == c.b->data->solution_node))
+          dl->AddCircle(p, r + 5.5f, colors::kSolution, 0, 1.5f);
       }
     }
   // the two cursors on top
@@ -139,15 +145,21 @@ void draw_merged(CompareUi& ui) {
   if (ui.hovered >= 0) {
     const int m = ui.hovered, x = c.m_a[m], y = c.m_b[m];
     ImGui::BeginTooltip();
-    ImGui::Text("%s%s", c.side[m] == Side::Both ? "in both runs" : c.side[m] == Side::OnlyA ? "only in A" : "only in B", c.diverges[m] ? ": the runs diverge here" : "");
+    ImGui::Text("%s%s",
+                c.side[m] == Side::Both    ? "in both runs"
+                : c.side[m] == Side::OnlyA ? "only in A"
+                                           : "only in B",
+                c.diverges[m] ? ": the runs diverge here" : "");
     const TraceData& A = *c.a->data;
     const TraceData& B = *c.b->data;
     if (x >= 0)
-      ImGui::Text("A: node %d  cost %lld  LL pops %lld%s%s", x, static_cast<long long>(A.nodes[x].cost), static_cast<long long>(node_pops(A, x)),
-                  A.nodes[x].has_split ? "  split " : "", A.nodes[x].has_split ? conflict_text(A.grid, A.nodes[x].split).c_str() : "");
+      ImGui::Text("A: node %d  cost %lld  LL pops %lld%s%s", x, static_cast<long long>(A.nodes[x].cost),
+                  static_cast<long long>(node_pops(A, x)), A.nodes[x].has_split ? "  split " : "",
+                  A.nodes[x].has_split ? conflict_text(A.grid, A.nodes[x].split).c_str() : "");
     if (y >= 0)
-      ImGui::Text("B: node %d  cost %lld  LL pops %lld%s%s", y, static_cast<long long>(B.nodes[y].cost), static_cast<long long>(node_pops(B, y)),
-                  B.nodes[y].has_split ? "  split " : "", B.nodes[y].has_split ? conflict_text(B.grid, B.nodes[y].split).c_str() : "");
+      ImGui::Text("B: node %d  cost %lld  LL pops %lld%s%s", y, static_cast<long long>(B.nodes[y].cost),
+                  static_cast<long long>(node_pops(B, y)), B.nodes[y].has_split ? "  split " : "",
+                  B.nodes[y].has_split ? conflict_text(B.grid, B.nodes[y].split).c_str() : "");
     ImGui::EndTooltip();
   }
   if (f.clicked && ui.hovered >= 0) select_merged(ui, ui.hovered);
@@ -173,8 +185,10 @@ void link_compare(CompareUi& ui, Run& a, Run& b) {
 void draw_compare_view(CompareUi& ui, const std::vector<Run*>& runs) {
   const int n = static_cast<int>(runs.size());
   if (n < 2) {
-    ImGui::TextWrapped("Open two runs of the same instance (say r = inf and r = 5: solve the open run's instance again from Open and solve, "
-                       "or use \"open\" on two rows of the r sweep), then pick them here.");
+    ImGui::TextWrapped(
+        "Open two runs of the same instance (say r = inf and r = 5: solve the open run's instance again from Open and "
+        "solve, "
+        "or use \"open\" on two rows of the r sweep), then pick them here.");
     return;
   }
   if (ui.a < 0 || ui.a >= n) ui.a = n - 2;
@@ -210,7 +224,8 @@ void draw_compare_view(CompareUi& ui, const std::vector<Run*>& runs) {
 
   const float left_w = std::clamp(ImGui::GetContentRegionAvail().x * 0.28f, 240.0f, 360.0f);
   ImGui::BeginChild("##cmp_summary", ImVec2(left_w, 0), false);
-  if (!c.problem.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.45f, 1), "not the same instance: %s", c.problem.c_str());
+  if (!c.problem.empty())
+    ImGui::TextColored(ImVec4(1, 0.45f, 0.45f, 1), "not the same instance: %s", c.problem.c_str());
   ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kOnlyA), "A: %s", A.label.c_str());
   ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kOnlyB), "B: %s", B.label.c_str());
   summary_table(c);
@@ -218,7 +233,8 @@ void draw_compare_view(CompareUi& ui, const std::vector<Run*>& runs) {
   if (c.first_divergence >= 0 && ImGui::SmallButton("go to the divergence")) select_merged(ui, c.first_divergence);
   ImGui::EndChild();
   ImGui::SameLine();
-  ImGui::BeginChild("##cmp_trees", ImVec2(0, 0), false, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  ImGui::BeginChild("##cmp_trees", ImVec2(0, 0), false,
+                    ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
   if (ui.mode == 1) {
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(kShared), "shared");
     ImGui::SameLine();

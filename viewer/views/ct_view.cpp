@@ -17,7 +17,8 @@ constexpr float kMinGap = 2.0f;  // pixels between drawn nodes of one row (close
 float node_radius(const PanZoom& pz) { return std::clamp(std::min(pz.sx * 0.36f, pz.sy * 0.28f), 1.0f, 13.0f); }
 
 size_t first_at_or_after(const TreeRow& row, size_t from, float x) {
-  return static_cast<size_t>(std::lower_bound(row.xs.begin() + static_cast<long>(from), row.xs.end(), x) - row.xs.begin());
+  return static_cast<size_t>(std::lower_bound(row.xs.begin() + static_cast<long>(from), row.xs.end(), x) -
+                             row.xs.begin());
 }
 
 // Zoomed out, thousands of tiny nodes and edges are drawn: write them as plain quads in one
@@ -34,7 +35,8 @@ struct QuadBatch {
     const float len = std::sqrt(dx * dx + dy * dy);
     if (len < 1e-3f) return;
     dx = dx / len * w * 0.5f, dy = dy / len * w * 0.5f;
-    quads.push_back({ImVec2(p.x - dy, p.y + dx), ImVec2(q.x - dy, q.y + dx), ImVec2(q.x + dy, q.y - dx), ImVec2(p.x + dy, p.y - dx), col});
+    quads.push_back({ImVec2(p.x - dy, p.y + dx), ImVec2(q.x - dy, q.y + dx), ImVec2(q.x + dy, q.y - dx),
+                     ImVec2(p.x + dy, p.y - dx), col});
   }
   void flush(ImDrawList* dl) {
     if (quads.empty()) return;
@@ -86,7 +88,8 @@ void draw_ct_view(Run& run, CtUi& ui) {
   {
     int mode = static_cast<int>(ui.coloring);
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
-    if (ImGui::Combo("##coloring", &mode, "colour: queue\0colour: expansion order\0")) ui.coloring = static_cast<NodeColoring>(mode);
+    if (ImGui::Combo("##coloring", &mode, "colour: queue\0colour: expansion order\0"))
+      ui.coloring = static_cast<NodeColoring>(mode);
     if (ui.coloring == NodeColoring::Queue) {
       legend_item(colors::kCleanup, "CLEANUP");
       legend_item(colors::kOpen, "OPEN");
@@ -131,7 +134,8 @@ void draw_ct_view(Run& run, CtUi& ui) {
   const float wx0 = pz.world_x(o, f.min.x - margin), wx1 = pz.world_x(o, f.max.x + margin);
   const float widen = (wx1 - wx0) * 0.5f;
   const int d0 = std::max(0, static_cast<int>(std::floor(pz.world_y(o, f.min.y - margin)))),
-            d1 = std::min(static_cast<int>(L.rows.size()) - 1, static_cast<int>(std::ceil(pz.world_y(o, f.max.y + margin))));
+            d1 = std::min(static_cast<int>(L.rows.size()) - 1,
+                          static_cast<int>(std::ceil(pz.world_y(o, f.max.y + margin))));
   const int row_step = std::max(1, static_cast<int>(std::ceil(kMinGap / std::max(pz.sy, 1e-6f))));
   const bool detailed = r >= 4;
   const int seq = std::max<int>(1, static_cast<int>(run.sequence.size()) - 1);
@@ -163,10 +167,14 @@ void draw_ct_view(Run& run, CtUi& ui) {
       const ImVec2 a = pz.to_screen(o, L.x[p], static_cast<float>(L.depth[p]));
       const ImVec2 b(px, o.y + pz.offset.y + static_cast<float>(dep) * pz.sy);
       const bool gold = run.on_solution_path[id] != 0;
-      const ImU32 col = gold ? colors::kSolution : (d.nodes[id].status == NodeStatus::Discarded ? with_alpha(colors::kEdge, 90) : colors::kEdge);
+      const ImU32 col =
+          gold ? colors::kSolution
+               : (d.nodes[id].status == NodeStatus::Discarded ? with_alpha(colors::kEdge, 90) : colors::kEdge);
       const float width = gold ? std::max(2.0f, r * 0.35f) : 1.0f;
-      if (detailed) dl->AddLine(ImVec2(a.x, a.y + r), ImVec2(b.x, b.y - r), col, width);
-      else batch.line(a, b, col, width);
+      if (detailed)
+        dl->AddLine(ImVec2(a.x, a.y + r), ImVec2(b.x, b.y - r), col, width);
+      else
+        batch.line(a, b, col, width);
       ++ui.drawn_edges;
     }
   }
@@ -197,7 +205,8 @@ void draw_ct_view(Run& run, CtUi& ui) {
         continue;
       }
       if (n.is_bypass) {  // bypass nodes: diamonds
-        dl->AddQuadFilled(ImVec2(c.x, c.y - r * 1.2f), ImVec2(c.x + r * 1.2f, c.y), ImVec2(c.x, c.y + r * 1.2f), ImVec2(c.x - r * 1.2f, c.y), fill);
+        dl->AddQuadFilled(ImVec2(c.x, c.y - r * 1.2f), ImVec2(c.x + r * 1.2f, c.y), ImVec2(c.x, c.y + r * 1.2f),
+                          ImVec2(c.x - r * 1.2f, c.y), fill);
       } else if (n.status == NodeStatus::Discarded) {
         dl->AddCircle(c, r, fill, 0, 1.5f);
       } else {
@@ -212,14 +221,18 @@ void draw_ct_view(Run& run, CtUi& ui) {
       if (id < static_cast<int>(run.folded.size()) && run.folded[id]) {
         char buf[24];
         std::snprintf(buf, sizeof buf, "+%d", L.subtree[id] - 1);
-        dl->AddTriangleFilled(ImVec2(c.x - r * 0.6f, c.y + r + 2), ImVec2(c.x + r * 0.6f, c.y + r + 2), ImVec2(c.x, c.y + r * 1.8f + 2), IM_COL32(220, 220, 220, 255));
+        dl->AddTriangleFilled(ImVec2(c.x - r * 0.6f, c.y + r + 2), ImVec2(c.x + r * 0.6f, c.y + r + 2),
+                              ImVec2(c.x, c.y + r * 1.8f + 2), IM_COL32(220, 220, 220, 255));
         dl->AddText(ImVec2(c.x + r + 2, c.y + r * 0.2f), IM_COL32(220, 220, 220, 255), buf);
       }
       if (ui.labels && r >= 9) {
         char buf[16];
-        if (n.is_solution) std::snprintf(buf, sizeof buf, "sol");
-        else if (run.sequence_pos[id] >= 0) std::snprintf(buf, sizeof buf, "%d", run.sequence_pos[id] + 1);
-        else buf[0] = 0;
+        if (n.is_solution)
+          std::snprintf(buf, sizeof buf, "sol");
+        else if (run.sequence_pos[id] >= 0)
+          std::snprintf(buf, sizeof buf, "%d", run.sequence_pos[id] + 1);
+        else
+          buf[0] = 0;
         if (buf[0]) {
           const float fs = ImGui::GetFontSize() * 0.72f;
           const ImVec2 ts = ImGui::GetFont()->CalcTextSizeA(fs, 1e9f, 0, buf);
@@ -229,7 +242,8 @@ void draw_ct_view(Run& run, CtUi& ui) {
       if (ui.labels && r >= 9 && pz.sx >= 44) {
         char buf[24];
         std::snprintf(buf, sizeof buf, "n%d", id);
-        dl->AddText(ImGui::GetFont(), ImGui::GetFontSize() * 0.7f, ImVec2(c.x + r + 2, c.y - r - 2), IM_COL32(190, 190, 200, 255), buf);
+        dl->AddText(ImGui::GetFont(), ImGui::GetFontSize() * 0.7f, ImVec2(c.x + r + 2, c.y - r - 2),
+                    IM_COL32(190, 190, 200, 255), buf);
       }
     }
   }
@@ -245,15 +259,23 @@ void draw_ct_view(Run& run, CtUi& ui) {
   if (ui.hovered >= 0) {
     const TraceNode& n = d.nodes[ui.hovered];
     ImGui::BeginTooltip();
-    ImGui::Text("CT node %d  (depth %d)%s%s", n.id, n.depth, n.is_bypass ? "  bypass" : "", n.is_solution ? "  SOLUTION" : "");
-    ImGui::Text("cost %lld  LB %lld  h %d  h^ %.2f  d %d  conflicts %d", static_cast<long long>(n.cost), static_cast<long long>(n.lb), n.h, n.h_hat, n.d, n.num_conflicts);
-    if (run.sequence_pos[n.id] >= 0) ImGui::Text("chosen #%d from %s", run.sequence_pos[n.id] + 1, queue_name(n.chosen_from));
-    else ImGui::TextDisabled("never chosen (%s)", n.status == NodeStatus::Infeasible ? "infeasible" : n.status == NodeStatus::Discarded ? "discarded by a bypass" : "left in the queues");
+    ImGui::Text("CT node %d  (depth %d)%s%s", n.id, n.depth, n.is_bypass ? "  bypass" : "",
+                n.is_solution ? "  SOLUTION" : "");
+    ImGui::Text("cost %lld  LB %lld  h %d  h^ %.2f  d %d  conflicts %d", static_cast<long long>(n.cost),
+                static_cast<long long>(n.lb), n.h, n.h_hat, n.d, n.num_conflicts);
+    if (run.sequence_pos[n.id] >= 0)
+      ImGui::Text("chosen #%d from %s", run.sequence_pos[n.id] + 1, queue_name(n.chosen_from));
+    else
+      ImGui::TextDisabled("never chosen (%s)", n.status == NodeStatus::Infeasible  ? "infeasible"
+                                               : n.status == NodeStatus::Discarded ? "discarded by a bypass"
+                                                                                   : "left in the queues");
     if (n.has_split) ImGui::Text("split: %s", conflict_text(d.grid, n.split).c_str());
-    if (!n.children.empty()) ImGui::TextDisabled("%zu children, subtree %d; double-click folds", n.children.size(), L.subtree[n.id]);
+    if (!n.children.empty())
+      ImGui::TextDisabled("%zu children, subtree %d; double-click folds", n.children.size(), L.subtree[n.id]);
     ImGui::EndTooltip();
   }
-  if (f.double_clicked && ui.hovered >= 0) run.toggle_fold(ui.hovered);
+  if (f.double_clicked && ui.hovered >= 0)
+    run.toggle_fold(ui.hovered);
   else if (f.clicked && ui.hovered >= 0) {
     select_node(run, ui.hovered);
     ui.followed = ui.hovered;  // clicked where it is: no scrolling

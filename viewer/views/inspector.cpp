@@ -62,10 +62,14 @@ void draw_inspector(Run& run) {
     ImGui::TextColored(ImVec4(0.6f, 0.8f, 1, 1), "bypass");
   }
   const int pos = run.sequence_pos[id];
-  if (pos >= 0) ImGui::Text("chosen #%d of %zu, from %s", pos + 1, run.sequence.size(), queue_name(n.chosen_from));
-  else if (n.status == NodeStatus::Infeasible) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "infeasible: an agent has no path under these constraints");
-  else if (n.status == NodeStatus::Discarded) ImGui::TextDisabled("discarded: its parent adopted a bypass instead");
-  else ImGui::TextDisabled("never chosen (left in the queues)");
+  if (pos >= 0)
+    ImGui::Text("chosen #%d of %zu, from %s", pos + 1, run.sequence.size(), queue_name(n.chosen_from));
+  else if (n.status == NodeStatus::Infeasible)
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "infeasible: an agent has no path under these constraints");
+  else if (n.status == NodeStatus::Discarded)
+    ImGui::TextDisabled("discarded: its parent adopted a bypass instead");
+  else
+    ImGui::TextDisabled("never chosen (left in the queues)");
   if (!n.recorded) ImGui::TextColored(ImVec4(1, 0.7f, 0.2f, 1), "record dropped by the trace's event cap");
 
   node_link(run, "parent", n.parent);
@@ -134,7 +138,8 @@ void draw_inspector(Run& run) {
         const auto now = d.path_cells(x.path);
         const auto& before = nd.old_paths[x.agent];
         if (!before.empty())
-          ImGui::Text("cost %d -> %d   LB -> %d", static_cast<int>(before.size()) - 1, static_cast<int>(now.size()) - 1, x.lb);
+          ImGui::Text("cost %d -> %d   LB -> %d", static_cast<int>(before.size()) - 1, static_cast<int>(now.size()) - 1,
+                      x.lb);
         else
           ImGui::Text("cost %d   LB %d", static_cast<int>(now.size()) - 1, x.lb);
         ImGui::PushID(x.agent);
@@ -163,22 +168,27 @@ void draw_inspector(Run& run) {
     static std::vector<int> shown;
     shown.clear();
     for (size_t i = 0; i < nd.conflicts.size(); ++i)
-      if (filter < 0 || nd.conflicts[i].a1 == filter || nd.conflicts[i].a2 == filter) shown.push_back(static_cast<int>(i));
+      if (filter < 0 || nd.conflicts[i].a1 == filter || nd.conflicts[i].a2 == filter)
+        shown.push_back(static_cast<int>(i));
     // a corridor or rectangle split keeps the time of the conflict it replaced, not its cell
     const bool symmetric = n.split.type == ConflictType::Corridor || n.split.type == ConflictType::Rectangle;
     clip.Begin(static_cast<int>(shown.size()));
     while (clip.Step())
       for (int row = clip.DisplayStart; row < clip.DisplayEnd; ++row) {
         const Conflict& c = nd.conflicts[shown[row]];
-        const bool same_pair = (c.a1 == n.split.a1 && c.a2 == n.split.a2) || (symmetric && c.a1 == n.split.a2 && c.a2 == n.split.a1);
+        const bool same_pair =
+            (c.a1 == n.split.a1 && c.a2 == n.split.a2) || (symmetric && c.a1 == n.split.a2 && c.a2 == n.split.a1);
         const bool is_split = n.has_split && same_pair && c.t == n.split.t && (symmetric || c.cell1 == n.split.cell1);
         char label[160];
         std::snprintf(label, sizeof label, "%s%s##c%d", is_split ? "* " : "", conflict_text(g, c).c_str(), shown[row]);
         if (ImGui::Selectable(label, std::lround(run.cursor.t) == c.t)) jump_to_conflict(run, c);
         if (row == 0) probe("first_conflict");
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("jump the scrubber to t=%d%s", c.t, is_split ? " (the conflict this node was split on)" : "");
+        if (ImGui::IsItemHovered())
+          ImGui::SetTooltip("jump the scrubber to t=%d%s", c.t,
+                            is_split ? " (the conflict this node was split on)" : "");
       }
-    if (shown.empty()) ImGui::TextDisabled(nd.conflicts.empty() ? "none: these paths are conflict-free" : "none involve this agent");
+    if (shown.empty())
+      ImGui::TextDisabled(nd.conflicts.empty() ? "none: these paths are conflict-free" : "none involve this agent");
   }
   ImGui::EndChild();
 }

@@ -40,7 +40,9 @@ std::string answer_text(const LessonQuestion& q) {
 
 void draw_course(const LessonUi& ui, LessonActions& a) {
   ImGui::PushTextWrapPos(0);
-  ImGui::TextUnformatted("A guided course through CBS and focal search. Each lesson puts the viewer into a state and explains it; some steps ask a question.");
+  ImGui::TextUnformatted(
+      "A guided course through CBS and focal search. Each lesson puts the viewer into a state and explains it; some "
+      "steps ask a question.");
   ImGui::PopTextWrapPos();
   ImGui::Spacing();
   if (ImGui::Button(ui.progress.steps.empty() ? "Start the course" : "Continue the course")) a.start_course = true;
@@ -83,7 +85,8 @@ void draw_question(const LessonUi& ui, const LessonQuestion& q, LessonActions& a
   }
   if (ui.attempts > 0) {
     ImGui::Spacing();
-    ImGui::TextColored(ui.correct ? kRight : kWrong, "%s (%s)", ui.correct ? "Right." : "Not quite.", ui.attempt_text.c_str());
+    ImGui::TextColored(ui.correct ? kRight : kWrong, "%s (%s)", ui.correct ? "Right." : "Not quite.",
+                       ui.attempt_text.c_str());
     ImGui::PushTextWrapPos(0);
     ImGui::Text("Answer: %s. %s", answer_text(q).c_str(), q.explain.c_str());
     ImGui::PopTextWrapPos();
@@ -120,13 +123,15 @@ std::string draw_markup(const std::vector<MarkupToken>& tokens) {
       case MarkupToken::Bold: {
         ImGui::TextColored(kBold, "%s", t.text.c_str());
         const ImVec2 p = ImGui::GetItemRectMin();
-        ImGui::GetWindowDrawList()->AddText(ImVec2(p.x + 1, p.y), ImGui::GetColorU32(kBold), t.text.c_str());  // faux bold
+        ImGui::GetWindowDrawList()->AddText(ImVec2(p.x + 1, p.y), ImGui::GetColorU32(kBold),
+                                            t.text.c_str());  // faux bold
         break;
       }
       case MarkupToken::Code: {
         const ImVec2 p = ImGui::GetCursorScreenPos();
         const ImVec2 s = ImGui::CalcTextSize(t.text.c_str());
-        ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x - 1, p.y), ImVec2(p.x + s.x + 1, p.y + s.y), IM_COL32(255, 255, 255, 22), 2);
+        ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x - 1, p.y), ImVec2(p.x + s.x + 1, p.y + s.y),
+                                                  IM_COL32(255, 255, 255, 22), 2);
         ImGui::TextColored(kCode, "%s", t.text.c_str());
         break;
       }
@@ -166,12 +171,16 @@ LessonActions draw_lessons_view(const LessonUi& ui, bool busy) {
   {
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const ImVec2 p = ImGui::GetCursorScreenPos();
-    const float h = ImGui::GetFontSize() * 0.5f, nf = static_cast<float>(n), w = std::min(22.0f, (ImGui::GetContentRegionAvail().x - 2 * nf) / nf);
+    const float h = ImGui::GetFontSize() * 0.5f, nf = static_cast<float>(n),
+                w = std::min(22.0f, (ImGui::GetContentRegionAvail().x - 2 * nf) / nf);
     for (int i = 0; i < n; ++i) {
       const ImVec2 a0(p.x + static_cast<float>(i) * (w + 2), p.y), a1(a0.x + w, a0.y + h);
-      const ImU32 col = ui.progress.is_answered(*l, i) ? IM_COL32(90, 200, 100, 255) : ui.progress.is_seen(*l, i) ? IM_COL32(110, 140, 200, 255) : IM_COL32(70, 70, 80, 255);
+      const ImU32 col = ui.progress.is_answered(*l, i) ? IM_COL32(90, 200, 100, 255)
+                        : ui.progress.is_seen(*l, i)   ? IM_COL32(110, 140, 200, 255)
+                                                       : IM_COL32(70, 70, 80, 255);
       dl->AddRectFilled(a0, a1, col, 1);
-      if (i == ui.step) dl->AddRect(ImVec2(a0.x - 1, a0.y - 1), ImVec2(a1.x + 1, a1.y + 1), IM_COL32(255, 255, 255, 255), 1, 0, 1.5f);
+      if (i == ui.step)
+        dl->AddRect(ImVec2(a0.x - 1, a0.y - 1), ImVec2(a1.x + 1, a1.y + 1), IM_COL32(255, 255, 255, 255), 1, 0, 1.5f);
     }
     ImGui::Dummy(ImVec2(nf * (w + 2), h + 2));
   }

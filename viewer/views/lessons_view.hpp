@@ -24,11 +24,13 @@ struct LessonUi {
   bool pending = false;        // its run is being solved: finish the step when it arrives
   // the question of the open step
   int attempts = 0;
-  bool correct = false;        // the last attempt
-  std::string attempt_text;    // what the last attempt was ("agent 1", "B", ...)
+  bool correct = false;                 // the last attempt
+  std::string attempt_text;             // what the last attempt was ("agent 1", "B", ...)
   int base_agent = -1, base_node = -1;  // to tell a click (agent / node questions)
-  std::string step_error;      // the step could not be applied as written, or an expectation failed
-  const Lesson* current() const { return lesson >= 0 && lesson < static_cast<int>(lessons.size()) ? &lessons[lesson] : nullptr; }
+  std::string step_error;               // the step could not be applied as written, or an expectation failed
+  const Lesson* current() const {
+    return lesson >= 0 && lesson < static_cast<int>(lessons.size()) ? &lessons[lesson] : nullptr;
+  }
   const LessonStep* current_step() const {
     const Lesson* l = current();
     return l && step >= 0 && step < static_cast<int>(l->steps.size()) ? &l->steps[step] : nullptr;
@@ -39,8 +41,8 @@ struct LessonActions {
   int open_lesson = -1;  // from the course list (at its first unseen step)
   bool start_course = false;
   bool next = false, back = false, course = false;
-  int choice = -1;       // a choice question's answer
-  std::string link;      // a link in the text: "step:N", "lesson:ID", "lesson:ID/N"
+  int choice = -1;   // a choice question's answer
+  std::string link;  // a link in the text: "step:N", "lesson:ID", "lesson:ID/N"
 };
 
 LessonActions draw_lessons_view(const LessonUi& ui, bool busy);

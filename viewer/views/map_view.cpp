@@ -32,8 +32,12 @@ struct Ctx {
   const PanZoom& pz;
   ImVec2 origin;
   float cell;  // pixels per cell
-  ImVec2 centre(int c) const { return pz.to_screen(origin, static_cast<float>(g.col(c)) + 0.5f, static_cast<float>(g.row(c)) + 0.5f); }
-  ImVec2 corner(int c) const { return pz.to_screen(origin, static_cast<float>(g.col(c)), static_cast<float>(g.row(c))); }
+  ImVec2 centre(int c) const {
+    return pz.to_screen(origin, static_cast<float>(g.col(c)) + 0.5f, static_cast<float>(g.row(c)) + 0.5f);
+  }
+  ImVec2 corner(int c) const {
+    return pz.to_screen(origin, static_cast<float>(g.col(c)), static_cast<float>(g.row(c)));
+  }
 };
 
 void ensure_texture(const Run& run, MapUi& ui, const platform::Host& host) {
@@ -95,7 +99,9 @@ void draw_arrow(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 col, float th) {
                         ImVec2(b.x - ux * s + uy * s * 0.6f, b.y - uy * s - ux * s * 0.6f), col);
 }
 
-bool box_visible(const AgentBox& b, int c0, int r0, int c1, int r1) { return b.r1 >= b.r0 && b.c1 >= c0 && b.c0 < c1 && b.r1 >= r0 && b.r0 < r1; }
+bool box_visible(const AgentBox& b, int c0, int r0, int c1, int r1) {
+  return b.r1 >= b.r0 && b.c1 >= c0 && b.c0 < c1 && b.r1 >= r0 && b.r0 < r1;
+}
 
 // A path as a polyline through cell centres; waits collapse into one point. `lane` shifts
 // it a little so paths sharing cells stay apart.
@@ -125,7 +131,9 @@ void draw_constraints(const Ctx& x, const Run& run, const NodeDetail& nd, const 
   auto own = run.data->constraints_of(nd.node);
   auto is_own = [&](const Constraint& c) {
     for (const Constraint& o : own)
-      if (o.agent == c.agent && o.type == c.type && o.cell == c.cell && o.cell2 == c.cell2 && o.t0 == c.t0 && o.t1 == c.t1) return true;
+      if (o.agent == c.agent && o.type == c.type && o.cell == c.cell && o.cell2 == c.cell2 && o.t0 == c.t0 &&
+          o.t1 == c.t1)
+        return true;
     return false;
   };
   int faint = 0;
@@ -146,8 +154,9 @@ void draw_constraints(const Ctx& x, const Run& run, const NodeDetail& nd, const 
     const int alpha = active ? 255 : 70;
     if (c.type == ConstraintType::Edge && x.g.is_free(c.cell2)) {
       const ImVec2 q = x.centre(c.cell2);
-      draw_arrow(x.dl, ImVec2(p.x + (q.x - p.x) * 0.15f, p.y + (q.y - p.y) * 0.15f), ImVec2(p.x + (q.x - p.x) * 0.85f, p.y + (q.y - p.y) * 0.85f),
-                 with_alpha(colors::kConstraint, alpha), th);
+      draw_arrow(x.dl, ImVec2(p.x + (q.x - p.x) * 0.15f, p.y + (q.y - p.y) * 0.15f),
+                 ImVec2(p.x + (q.x - p.x) * 0.85f, p.y + (q.y - p.y) * 0.85f), with_alpha(colors::kConstraint, alpha),
+                 th);
       const ImVec2 m((p.x + q.x) / 2, (p.y + q.y) / 2);
       draw_cross(x.dl, m, r * 0.5f, with_alpha(ac, alpha), th);
     } else if (c.type == ConstraintType::Vertex) {
@@ -155,16 +164,22 @@ void draw_constraints(const Ctx& x, const Run& run, const NodeDetail& nd, const 
       draw_cross(x.dl, p, r * 0.7f, with_alpha(ac, alpha), th * 0.6f);
     } else {
       // length constraints sit on the constrained agent's goal
-      x.dl->AddRect(ImVec2(p.x - r, p.y - r), ImVec2(p.x + r, p.y + r), with_alpha(colors::kConstraint, alpha), 0, 0, th);
+      x.dl->AddRect(ImVec2(p.x - r, p.y - r), ImVec2(p.x + r, p.y + r), with_alpha(colors::kConstraint, alpha), 0, 0,
+                    th);
     }
     if (x.cell >= 26 || (active && x.cell >= 14)) {
       char buf[32];
-      if (c.type == ConstraintType::LengthMin) std::snprintf(buf, sizeof buf, "a%d l>%d", c.agent, c.t0);
-      else if (c.type == ConstraintType::LengthMax) std::snprintf(buf, sizeof buf, "a%d l<=%d", c.agent, c.t0);
-      else if (c.t0 == c.t1) std::snprintf(buf, sizeof buf, "a%d t%d", c.agent, c.t0);
-      else std::snprintf(buf, sizeof buf, "a%d t%d-%d", c.agent, c.t0, c.t1);
+      if (c.type == ConstraintType::LengthMin)
+        std::snprintf(buf, sizeof buf, "a%d l>%d", c.agent, c.t0);
+      else if (c.type == ConstraintType::LengthMax)
+        std::snprintf(buf, sizeof buf, "a%d l<=%d", c.agent, c.t0);
+      else if (c.t0 == c.t1)
+        std::snprintf(buf, sizeof buf, "a%d t%d", c.agent, c.t0);
+      else
+        std::snprintf(buf, sizeof buf, "a%d t%d-%d", c.agent, c.t0, c.t1);
       const float fs = ImGui::GetFontSize() * 0.75f;
-      x.dl->AddText(ImGui::GetFont(), fs, ImVec2(p.x - x.cell * 0.45f, p.y + x.cell * 0.12f), with_alpha(IM_COL32(120, 0, 90, 255), alpha), buf);
+      x.dl->AddText(ImGui::GetFont(), fs, ImVec2(p.x - x.cell * 0.45f, p.y + x.cell * 0.12f),
+                    with_alpha(IM_COL32(120, 0, 90, 255), alpha), buf);
     }
   }
 }
@@ -176,9 +191,12 @@ void draw_conflicts(const Ctx& x, const NodeDetail& nd, const Cursor& cur, const
   for (const Conflict& c : nd.conflicts) {
     const bool about = cur.agent < 0 || c.a1 == cur.agent || c.a2 == cur.agent;
     bool active = false;
-    if (c.type == ConflictType::Edge) active = t > c.t - 1 && t <= c.t + 1e-9;
-    else if (c.type == ConflictType::Target) active = tn >= c.t;  // the resting agent stays put
-    else active = tn == c.t;
+    if (c.type == ConflictType::Edge)
+      active = t > c.t - 1 && t <= c.t + 1e-9;
+    else if (c.type == ConflictType::Target)
+      active = tn >= c.t;  // the resting agent stays put
+    else
+      active = tn == c.t;
     if (!active && (!ui.all_times || ++faint > 4000)) continue;
     const int alpha = active && about ? 255 : (about ? 110 : 45);
     const ImU32 col = with_alpha(colors::kConflict, alpha);
@@ -201,12 +219,15 @@ void draw_conflicts(const Ctx& x, const NodeDetail& nd, const Cursor& cur, const
 bool draw_split_rectangle(const Ctx& x, const TraceData& d, int node) {
   if (node < 0 || node >= static_cast<int>(d.nodes.size())) return false;
   const TraceNode& n = d.nodes[node];
-  if (!n.has_split || n.split.type != ConflictType::Rectangle || !x.g.is_free(n.split.cell1) || !x.g.is_free(n.split.cell2)) return false;
+  if (!n.has_split || n.split.type != ConflictType::Rectangle || !x.g.is_free(n.split.cell1) ||
+      !x.g.is_free(n.split.cell2))
+    return false;
   const int a = n.split.cell1, b = n.split.cell2;
   const int r0 = std::min(x.g.row(a), x.g.row(b)), r1 = std::max(x.g.row(a), x.g.row(b));
   const int c0 = std::min(x.g.col(a), x.g.col(b)), c1 = std::max(x.g.col(a), x.g.col(b));
   const ImVec2 p = x.corner(x.g.cell(r0, c0)), q = x.corner(x.g.cell(r1, c1));
-  x.dl->AddRect(p, ImVec2(q.x + x.cell, q.y + x.cell), with_alpha(colors::kConflict, 200), 0, 0, std::max(2.0f, x.cell * 0.12f));
+  x.dl->AddRect(p, ImVec2(q.x + x.cell, q.y + x.cell), with_alpha(colors::kConflict, 200), 0, 0,
+                std::max(2.0f, x.cell * 0.12f));
   return true;
 }
 
@@ -272,7 +293,8 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
   {
     int mode = static_cast<int>(ui.paths);
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
-    if (ImGui::Combo("##paths", &mode, "all paths\0highlighted paths\0no paths\0")) ui.paths = static_cast<PathsShown>(mode);
+    if (ImGui::Combo("##paths", &mode, "all paths\0highlighted paths\0no paths\0"))
+      ui.paths = static_cast<PathsShown>(mode);
     same_line_if_fits(checkbox_width("conflicts"));
     ImGui::Checkbox("conflicts", &ui.show_conflicts);
     same_line_if_fits(checkbox_width("constraints"));
@@ -285,7 +307,9 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
     if (cur.search >= 0) {
       same_line_if_fits(checkbox_width("search"));
       ImGui::Checkbox("search", &ui.show_replay);
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("low-level search #%d: expanded set up to the pop (heat), the popped node and its trail", cur.search);
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("low-level search #%d: expanded set up to the pop (heat), the popped node and its trail",
+                          cur.search);
     }
     same_line_if_fits(button_width("Fit"));
     if (ImGui::Button("Fit")) ui.fit_request = true;
@@ -334,7 +358,8 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
       }
       if (in_view(d.starts[a])) {
         const ImVec2 p = x.centre(d.starts[a]);
-        dl->AddRect(ImVec2(p.x - s, p.y - s), ImVec2(p.x + s, p.y + s), agent_color(a, 200), 0, 0, std::max(1.0f, x.cell * 0.06f));
+        dl->AddRect(ImVec2(p.x - s, p.y - s), ImVec2(p.x + s, p.y + s), agent_color(a, 200), 0, 0,
+                    std::max(1.0f, x.cell * 0.06f));
       }
     }
   }
@@ -349,7 +374,8 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
       const bool highlighted = a == hl || (ui.paths == PathsShown::Highlighted && nd.replanned[a]);
       if ((ui.paths == PathsShown::Highlighted || many) && !highlighted) continue;
       if (a == hl || !box_visible(nd.boxes[a], c0, r0, c1, r1)) continue;
-      ui.drawn_path_points += draw_path(x, nd.paths[a], agent_color(a, hl >= 0 ? 90 : 170), highlighted ? th * 1.6f : th, false, a);
+      ui.drawn_path_points +=
+          draw_path(x, nd.paths[a], agent_color(a, hl >= 0 ? 90 : 170), highlighted ? th * 1.6f : th, false, a);
     }
   }
   if (ui.show_old_path)
@@ -357,14 +383,16 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
       if (nd.replanned[a] && !nd.old_paths[a].empty() && (hl < 0 || a == hl))
         draw_path(x, nd.old_paths[a], IM_COL32(40, 40, 40, 150), std::clamp(x.cell * 0.07f, 1.0f, 3.0f), true, a);
   if (hl >= 0 && hl < k && ui.paths != PathsShown::None) {
-    ui.drawn_path_points += draw_path(x, nd.paths[hl], agent_color(hl, 255), std::clamp(x.cell * 0.16f, 2.0f, 6.0f), false, hl);
+    ui.drawn_path_points +=
+        draw_path(x, nd.paths[hl], agent_color(hl, 255), std::clamp(x.cell * 0.16f, 2.0f, 6.0f), false, hl);
     // time ticks along it, so t = 3 can be read off
     if (x.cell >= 14)
       for (size_t i = 0; i < nd.paths[hl].size(); ++i) {
         const ImVec2 p = x.centre(nd.paths[hl][i]);
         char buf[24];
         std::snprintf(buf, sizeof buf, "%zu", i);
-        dl->AddText(ImGui::GetFont(), ImGui::GetFontSize() * 0.7f, ImVec2(p.x + x.cell * 0.18f, p.y - x.cell * 0.45f), IM_COL32(30, 30, 30, 200), buf);
+        dl->AddText(ImGui::GetFont(), ImGui::GetFontSize() * 0.7f, ImVec2(p.x + x.cell * 0.18f, p.y - x.cell * 0.45f),
+                    IM_COL32(30, 30, 30, 200), buf);
       }
   }
 
@@ -375,7 +403,8 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
   for (int32_t c : ui.marked_cells)  // a lesson's highlighted cells
     if (c >= 0 && c < g.width * g.height) {
       const ImVec2 p = x.corner(c);
-      dl->AddRect(ImVec2(p.x - 2, p.y - 2), ImVec2(p.x + x.cell + 2, p.y + x.cell + 2), IM_COL32(255, 220, 40, 255), 2, 0, std::max(2.5f, x.cell * 0.1f));
+      dl->AddRect(ImVec2(p.x - 2, p.y - 2), ImVec2(p.x + x.cell + 2, p.y + x.cell + 2), IM_COL32(255, 220, 40, 255), 2,
+                  0, std::max(2.5f, x.cell * 0.1f));
     }
 
   // agents at time t
@@ -385,9 +414,12 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
   const float rad = std::max(2.5f, x.cell * 0.36f);
   for (int a = 0; a < k; ++a) {
     const bool planned = !nd.paths[a].empty();
-    const ImVec2 w = planned ? agent_position(g, nd.paths[a], t)
-                             : ImVec2(static_cast<float>(g.col(d.starts[a])) + 0.5f, static_cast<float>(g.row(d.starts[a])) + 0.5f);
-    if (w.x < static_cast<float>(c0) - 1 || w.x > static_cast<float>(c1) + 1 || w.y < static_cast<float>(r0) - 1 || w.y > static_cast<float>(r1) + 1) continue;
+    const ImVec2 w =
+        planned ? agent_position(g, nd.paths[a], t)
+                : ImVec2(static_cast<float>(g.col(d.starts[a])) + 0.5f, static_cast<float>(g.row(d.starts[a])) + 0.5f);
+    if (w.x < static_cast<float>(c0) - 1 || w.x > static_cast<float>(c1) + 1 || w.y < static_cast<float>(r0) - 1 ||
+        w.y > static_cast<float>(r1) + 1)
+      continue;
     const ImVec2 p = ui.pz.to_screen(f.min, w.x, w.y);
     ++ui.drawn_agents;
     dl->AddCircleFilled(p, rad, agent_color(a, planned ? 255 : 90));
@@ -412,22 +444,26 @@ void draw_map_view(Run& run, MapUi& ui, const platform::Host& host) {
   ui.hovered_agent = hovered;
   ui.hovered_cell = -1;
   if (f.hovered) {
-    const int hc = static_cast<int>(std::floor(ui.pz.world_x(f.min, f.mouse.x))), hr = static_cast<int>(std::floor(ui.pz.world_y(f.min, f.mouse.y)));
+    const int hc = static_cast<int>(std::floor(ui.pz.world_x(f.min, f.mouse.x))),
+              hr = static_cast<int>(std::floor(ui.pz.world_y(f.min, f.mouse.y)));
     if (g.in_bounds(hr, hc)) ui.hovered_cell = g.cell(hr, hc);
     if (hovered >= 0) {
       const auto& p = nd.paths[hovered];
       ImGui::BeginTooltip();
       ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(agent_color(hovered)), "agent %d", hovered);
       ImGui::Text("start %s  goal %s", cell_text(g, d.starts[hovered]).c_str(), cell_text(g, d.goals[hovered]).c_str());
-      if (!p.empty()) ImGui::Text("cost %d  LB %d  at t=%.1f: %s", static_cast<int>(p.size()) - 1, nd.lbs[hovered], t, cell_text(g, cell_at(p, static_cast<int64_t>(std::lround(t)))).c_str());
-      else ImGui::TextDisabled("not planned at this node");
+      if (!p.empty())
+        ImGui::Text("cost %d  LB %d  at t=%.1f: %s", static_cast<int>(p.size()) - 1, nd.lbs[hovered], t,
+                    cell_text(g, cell_at(p, static_cast<int64_t>(std::lround(t)))).c_str());
+      else
+        ImGui::TextDisabled("not planned at this node");
       if (nd.replanned[hovered]) ImGui::TextUnformatted("replanned at this node");
       ImGui::TextDisabled("click: highlight and filter conflicts");
       ImGui::EndTooltip();
     } else if (ui.hovered_cell >= 0) {
       if (rc && rc->heat[ui.hovered_cell] > 0)
-        ImGui::SetTooltip("%s popped %u times by search #%d up to pop %lld", cell_text(g, ui.hovered_cell).c_str(), rc->heat[ui.hovered_cell], cur.search,
-                          static_cast<long long>(cur.pop));
+        ImGui::SetTooltip("%s popped %u times by search #%d up to pop %lld", cell_text(g, ui.hovered_cell).c_str(),
+                          rc->heat[ui.hovered_cell], cur.search, static_cast<long long>(cur.pop));
       else
         ImGui::SetTooltip("%s%s", cell_text(g, ui.hovered_cell).c_str(), g.free[ui.hovered_cell] ? "" : " obstacle");
     }

@@ -22,7 +22,7 @@ struct MapUi {
   PathsShown paths = PathsShown::All;
   bool show_conflicts = true;
   bool show_constraints = true;
-  bool all_times = true;     // constraints and conflicts of other times too (faint)
+  bool all_times = true;  // constraints and conflicts of other times too (faint)
   bool show_ids = true;
   bool show_grid = true;
   bool show_old_path = true;  // the replanned agent's path before this node
@@ -32,10 +32,10 @@ struct MapUi {
   bool texture_tried = false;     // creation failed or no GPU (headless): draw cells instead
   int hovered_cell = -1;
   int drawn_agents = 0, drawn_path_points = 0;  // last frame (bench, tests)
-  bool drawn_split_rectangle = false;            // last frame: the node's rectangle split outlined
-  std::vector<int32_t> marked_cells;  // highlighted by a lesson step
-  std::vector<int32_t> marked_agents;  // ringed by a lesson step
-  int clicked_cell = -1;              // the cell clicked this frame (a lesson's question reads and clears it)
+  bool drawn_split_rectangle = false;           // last frame: the node's rectangle split outlined
+  std::vector<int32_t> marked_cells;            // highlighted by a lesson step
+  std::vector<int32_t> marked_agents;           // ringed by a lesson step
+  int clicked_cell = -1;                        // the cell clicked this frame (a lesson's question reads and clears it)
 };
 
 // Draws into the current window: the scrubber row, then the canvas.

@@ -14,7 +14,8 @@ namespace weecbs::viewer {
 
 void draw_solver_options(SolverOptions& o) {
   int hl = static_cast<int>(o.high_level);
-  if (ImGui::Combo("high level", &hl, "CBS\0ECBS\0EECBS\0PP (prioritized)\0")) o.high_level = static_cast<HighLevel>(hl);
+  if (ImGui::Combo("high level", &hl, "CBS\0ECBS\0EECBS\0PP (prioritized)\0"))
+    o.high_level = static_cast<HighLevel>(hl);
   int ll = static_cast<int>(o.policy.kind);
   if (ImGui::Combo("low level", &ll, "focal: FOCAL by c\0wf: FOCAL by g + w_h (h + r c)\0wo: OPEN by g + w_h h\0"))
     o.policy.kind = static_cast<LowLevelKind>(ll);
@@ -43,7 +44,8 @@ void draw_solver_options(SolverOptions& o) {
     if (ImGui::Combo("LB", &lb, "naive: F_best / w_h\0improved\0")) p.lb = static_cast<LBMode>(lb);
   }
   ImGui::Checkbox("target conflicts in c", &o.target_conflicts);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("count agents passing a goal after its agent arrived (the paper's original code)");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("count agents passing a goal after its agent arrived (the paper's original code)");
   ImGui::Checkbox("prioritize", &o.prioritize);
   ImGui::SameLine();
   ImGui::Checkbox("bypass", &o.bypass);
@@ -58,7 +60,9 @@ void draw_solver_options(SolverOptions& o) {
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("barrier constraints for two agents crossing a rectangle on time");
   int h = static_cast<int>(o.heuristic);
-  if (ImGui::Combo("CT heuristic h", &h, "zero\0CG (cardinal conflict graph)\0DG (dependency graph)\0WDG (weighted DG)\0")) o.heuristic = static_cast<HeuristicKind>(h);
+  if (ImGui::Combo("CT heuristic h", &h,
+                   "zero\0CG (cardinal conflict graph)\0DG (dependency graph)\0WDG (weighted DG)\0"))
+    o.heuristic = static_cast<HeuristicKind>(h);
   double t = o.time_limit;
   if (ImGui::InputDouble("time limit (s)", &t, 1, 10, "%.1f")) o.time_limit = std::max(0.01, t);
   long long nl = o.node_limit;
@@ -66,20 +70,21 @@ void draw_solver_options(SolverOptions& o) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("-1: none");
 }
 
-OpenActions draw_open_view(SolveForm& form, const std::vector<BundledInstance>& bundled, const RecentFiles& recent, const Job* job,
-                           const Run* active, bool native_files) {
+OpenActions draw_open_view(SolveForm& form, const std::vector<BundledInstance>& bundled, const RecentFiles& recent,
+                           const Job* job, const Run* active, bool native_files) {
   OpenActions a;
   if (job) {
     const JobProgress p = job->progress();
     section(job->title().c_str());
     ImGui::Text("%s  %.1f s", p.phase.c_str(), p.elapsed);
     if (p.stats.hl_generated > 0 || p.stats.ll_calls > 0) {
-      ImGui::Text("CT expanded %lld  generated %lld  LB %lld", static_cast<long long>(p.stats.hl_expanded), static_cast<long long>(p.stats.hl_generated),
-                  static_cast<long long>(p.stats.lb));
-      ImGui::Text("LL calls %lld  expanded %lld  pops recorded %lld", static_cast<long long>(p.stats.ll_calls), static_cast<long long>(p.stats.ll_expanded),
-                  static_cast<long long>(p.pops));
+      ImGui::Text("CT expanded %lld  generated %lld  LB %lld", static_cast<long long>(p.stats.hl_expanded),
+                  static_cast<long long>(p.stats.hl_generated), static_cast<long long>(p.stats.lb));
+      ImGui::Text("LL calls %lld  expanded %lld  pops recorded %lld", static_cast<long long>(p.stats.ll_calls),
+                  static_cast<long long>(p.stats.ll_expanded), static_cast<long long>(p.pops));
     }
-    const float frac = static_cast<float>(p.fraction >= 0 ? p.fraction : std::fmod(p.elapsed, 2.0) / 2.0);  // else a sweep
+    const float frac =
+        static_cast<float>(p.fraction >= 0 ? p.fraction : std::fmod(p.elapsed, 2.0) / 2.0);  // else a sweep
     ImGui::ProgressBar(frac, ImVec2(-1, 4), "");
     if (job->paused()) {
       ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "paused at a breakpoint: %s", job->pause_reason().c_str());
@@ -93,8 +98,8 @@ OpenActions draw_open_view(SolveForm& form, const std::vector<BundledInstance>& 
   if (native_files) {
     section("open a file");
     ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 4);
-    const bool enter = ImGui::InputTextWithHint("##path", "trace .json, instance .scen (or its .map)", form.path, sizeof form.path,
-                                                ImGuiInputTextFlags_EnterReturnsTrue);
+    const bool enter = ImGui::InputTextWithHint("##path", "trace .json, instance .scen (or its .map)", form.path,
+                                                sizeof form.path, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     if ((ImGui::Button("Open") || enter) && form.path[0]) a.open_path = form.path;
     ImGui::TextDisabled("or drop files on the window");
@@ -121,9 +126,12 @@ OpenActions draw_open_view(SolveForm& form, const std::vector<BundledInstance>& 
     }
     for (size_t p = 0; p < b.presets.size(); ++p) {
       same_line_if_fits(button_width(b.presets[p].label.c_str()));
-      if (ImGui::SmallButton(b.presets[p].label.c_str())) a.bundled = static_cast<int>(i), a.preset = static_cast<int>(p);
+      if (ImGui::SmallButton(b.presets[p].label.c_str()))
+        a.bundled = static_cast<int>(i), a.preset = static_cast<int>(p);
       if (i == 0 && p == 0) probe("bundled_first");
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s%s%s", b.presets[p].flags.c_str(), b.presets[p].error.empty() ? "" : "\n", b.presets[p].error.c_str());
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s%s%s", b.presets[p].flags.c_str(), b.presets[p].error.empty() ? "" : "\n",
+                          b.presets[p].error.c_str());
     }
     ImGui::PopID();
   }

@@ -24,8 +24,8 @@ struct SolveForm {
   bool use_run = false;             // solve the active run's instance instead (e.g. a loaded trace)
   int agents = 2;
   SolverOptions options;
-  long long trace_pops = 5000;         // pops recorded per low-level search (-1 all); the teaching
-                                       // cases stay far below, big solves stay bounded
+  long long trace_pops = 5000;            // pops recorded per low-level search (-1 all); the teaching
+                                          // cases stay far below, big solves stay bounded
   long long trace_max_events = 20000000;  // keeps a long solve's model bounded
   char path[1024] = "";
 };
@@ -39,8 +39,8 @@ struct OpenActions {
   bool resume = false;  // a solve paused at a breakpoint goes on
 };
 
-OpenActions draw_open_view(SolveForm& form, const std::vector<BundledInstance>& bundled, const RecentFiles& recent, const Job* job,
-                           const Run* active, bool native_files);
+OpenActions draw_open_view(SolveForm& form, const std::vector<BundledInstance>& bundled, const RecentFiles& recent,
+                           const Job* job, const Run* active, bool native_files);
 
 // The solve parameters as widgets (also used by the tests to check ranges).
 void draw_solver_options(SolverOptions& o);

@@ -1,8 +1,8 @@
 // Colours shared by the views: one per agent (well spread hues), one per CT queue.
 #pragma once
 
-#include "weecbs/trace_data.hpp"
 #include "weecbs/stats.hpp"
+#include "weecbs/trace_data.hpp"
 
 #include <imgui.h>
 

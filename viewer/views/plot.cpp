@@ -52,7 +52,8 @@ void index_range(const Column& c, double x0, double x1, size_t& i0, size_t& i1) 
 
 const Envelope& envelope(uint64_t key, const Column& c, double v0, double v1, int width, size_t i0, size_t i1) {
   Envelope& e = envelopes()[key];
-  if (e.data == c.data && e.n == c.n && e.x0 == c.x0 && e.dx == c.dx && e.v0 == v0 && e.v1 == v1 && e.width == width) return e;
+  if (e.data == c.data && e.n == c.n && e.x0 == c.x0 && e.dx == c.dx && e.v0 == v0 && e.v1 == v1 && e.width == width)
+    return e;
   e.data = c.data, e.n = c.n, e.x0 = c.x0, e.dx = c.dx, e.v0 = v0, e.v1 = v1, e.width = width;
   e.lo.assign(width, 0);
   e.hi.assign(width, 0);
@@ -62,8 +63,10 @@ const Envelope& envelope(uint64_t key, const Column& c, double v0, double v1, in
   for (size_t i = i0; i < i1; ++i) {
     const int px = std::clamp(static_cast<int>((c.x(i) - v0) * k), 0, width - 1);
     const float y = static_cast<float>(c.at(i));
-    if (!e.has[px]) e.has[px] = 1, e.lo[px] = e.hi[px] = y;
-    else e.lo[px] = std::min(e.lo[px], y), e.hi[px] = std::max(e.hi[px], y);
+    if (!e.has[px])
+      e.has[px] = 1, e.lo[px] = e.hi[px] = y;
+    else
+      e.lo[px] = std::min(e.lo[px], y), e.hi[px] = std::max(e.hi[px], y);
     e.last[px] = y;
   }
   return e;
@@ -86,7 +89,9 @@ struct Quads {
   }
 };
 
-void text(ImDrawList* dl, float fs, ImVec2 p, ImU32 col, const std::string& s) { dl->AddText(ImGui::GetFont(), fs, p, col, s.c_str()); }
+void text(ImDrawList* dl, float fs, ImVec2 p, ImU32 col, const std::string& s) {
+  dl->AddText(ImGui::GetFont(), fs, p, col, s.c_str());
+}
 ImVec2 text_size(float fs, const std::string& s) { return ImGui::GetFont()->CalcTextSizeA(fs, 1e9f, 0, s.c_str()); }
 
 }  // namespace
@@ -95,10 +100,14 @@ std::string short_number(double v) {
   if (!std::isfinite(v)) return v > 0 ? "inf" : (v < 0 ? "-inf" : "nan");
   char buf[32];
   const double a = std::fabs(v);
-  if (a >= 1e9) std::snprintf(buf, sizeof buf, "%.3gG", v / 1e9);
-  else if (a >= 1e6) std::snprintf(buf, sizeof buf, "%.3gM", v / 1e6);
-  else if (a >= 1e4) std::snprintf(buf, sizeof buf, "%.3gk", v / 1e3);
-  else std::snprintf(buf, sizeof buf, "%.4g", v);
+  if (a >= 1e9)
+    std::snprintf(buf, sizeof buf, "%.3gG", v / 1e9);
+  else if (a >= 1e6)
+    std::snprintf(buf, sizeof buf, "%.3gM", v / 1e6);
+  else if (a >= 1e4)
+    std::snprintf(buf, sizeof buf, "%.3gk", v / 1e3);
+  else
+    std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
 }
 
@@ -110,7 +119,8 @@ std::vector<double> nice_ticks(double lo, double hi, int max_ticks, bool integer
   const double norm = raw / mag;
   double step = (norm < 1.5 ? 1 : norm < 3 ? 2 : norm < 7 ? 5 : 10) * mag;
   if (integers) step = std::max(1.0, std::round(step));
-  for (double x = std::ceil(lo / step) * step; x <= hi + step * 1e-9 && t.size() < 64; x += step) t.push_back(std::fabs(x) < step * 1e-9 ? 0 : x);
+  for (double x = std::ceil(lo / step) * step; x <= hi + step * 1e-9 && t.size() < 64; x += step)
+    t.push_back(std::fabs(x) < step * 1e-9 ? 0 : x);
   return t;
 }
 
@@ -120,8 +130,12 @@ Plot& Plot::add(Series s) {
   series_.push_back(std::move(s));
   return *this;
 }
-Plot& Plot::line(const char* label, Column y, ImU32 color, float width) { return add({label, y, color, Kind::Line, width, {}}); }
-Plot& Plot::bars(const char* label, Column y, ImU32 color, std::vector<ImU32> per_bar) { return add({label, y, color, Kind::Bars, 1, std::move(per_bar)}); }
+Plot& Plot::line(const char* label, Column y, ImU32 color, float width) {
+  return add({label, y, color, Kind::Line, width, {}});
+}
+Plot& Plot::bars(const char* label, Column y, ImU32 color, std::vector<ImU32> per_bar) {
+  return add({label, y, color, Kind::Bars, 1, std::move(per_bar)});
+}
 Plot& Plot::points(const char* label, Column y, ImU32 color) { return add({label, y, color, Kind::Points, 1, {}}); }
 Plot& Plot::vline(double x, ImU32 color, const char* label) {
   vlines_.push_back({x, color, label ? label : ""});
@@ -148,12 +162,13 @@ void Plot::x_extent(double& x0, double& x1) const {
   if (x1 - x0 < 1e-9) x0 -= 0.5, x1 += 0.5;
 }
 
-void Plot::draw(ImDrawList* dl, ImVec2 min, ImVec2 max, double x0, double x1, uint32_t hidden, std::vector<ImVec4>* legend_boxes) const {
+void Plot::draw(ImDrawList* dl, ImVec2 min, ImVec2 max, double x0, double x1, uint32_t hidden,
+                std::vector<ImVec4>* legend_boxes) const {
   const float fs = ImGui::GetFontSize() * spec_.font_scale;
   const bool log_y = spec_.y_scale == Scale::Log;
   const bool categorical = !spec_.categories.empty();
   float top = min.y;
-  float legend_x = min.x;  // where the legend starts on the title row
+  float legend_x = min.x;                                // where the legend starts on the title row
   if (!spec_.title.empty() || !spec_.y_label.empty()) {  // no rotated text in ImGui: the y label follows the title
     const float ts = ImGui::GetFontSize() * 0.9f;
     text(dl, ts, ImVec2(min.x + 4, top), kText, spec_.title);
@@ -194,13 +209,16 @@ void Plot::draw(ImDrawList* dl, ImVec2 min, ImVec2 max, double x0, double x1, ui
   if (!(y1 >= y0)) y0 = 0, y1 = 1;
   if (!log_y && spec_.y_include_zero) y0 = std::min(y0, 0.0), y1 = std::max(y1, 0.0);
   double ly0 = ty(y0), ly1 = ty(y1);
-  if (ly1 - ly0 < 1e-9) ly0 -= log_y ? 0.5 : std::max(1.0, std::fabs(ly0) * 0.1), ly1 += log_y ? 0.5 : std::max(1.0, std::fabs(ly1) * 0.1);
+  if (ly1 - ly0 < 1e-9)
+    ly0 -= log_y ? 0.5 : std::max(1.0, std::fabs(ly0) * 0.1), ly1 += log_y ? 0.5 : std::max(1.0, std::fabs(ly1) * 0.1);
   const double pad = (ly1 - ly0) * 0.06;
   if (log_y) {
     bool bars = false;
     for (const Series& s : series_) bars = bars || s.kind == Kind::Bars;
-    if (bars) ly0 = std::min(std::floor(ly0), ly0 - std::max(0.3, (ly1 - ly0) * 0.25));  // the smallest bar still shows
-    else ly0 -= pad;
+    if (bars)
+      ly0 = std::min(std::floor(ly0), ly0 - std::max(0.3, (ly1 - ly0) * 0.25));  // the smallest bar still shows
+    else
+      ly0 -= pad;
   } else if (!(spec_.y_include_zero && y0 == 0)) {
     ly0 -= pad;
   }
@@ -274,8 +292,10 @@ void Plot::draw(ImDrawList* dl, ImVec2 min, ImVec2 max, double x0, double x1, ui
         if (!e.has[px]) continue;
         const float ya = sy(e.lo[px]), yb = sy(e.hi[px]);
         float y_top = std::min(ya, yb), y_bot = std::max(ya, yb);
-        if (bar) y_top = std::min(yb, base_y), y_bot = std::max(yb, base_y);
-        else if (!std::isnan(prev)) y_top = std::min(y_top, prev), y_bot = std::max(y_bot, prev);  // joins the previous column
+        if (bar)
+          y_top = std::min(yb, base_y), y_bot = std::max(yb, base_y);
+        else if (!std::isnan(prev))
+          y_top = std::min(y_top, prev), y_bot = std::max(y_bot, prev);  // joins the previous column
         const float x = a.x + static_cast<float>(px);
         const float w = s.kind == Kind::Line ? std::max(1.0f, s.width) : 1.0f;
         quads.rect(ImVec2(x, y_top - w * 0.5f), ImVec2(x + 1, y_bot + w * 0.5f), s.color);
@@ -321,8 +341,10 @@ void Plot::draw(ImDrawList* dl, ImVec2 min, ImVec2 max, double x0, double x1, ui
       if (!std::isfinite(v) || (log_y && v <= 0)) continue;
       pts.push_back(ImVec2(sx(s.y.x(i)), sy(v)));
     }
-    if (pts.size() == 1) dl->AddCircleFilled(pts[0], 2.5f, s.color);
-    else dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), s.color, 0, s.width);
+    if (pts.size() == 1)
+      dl->AddCircleFilled(pts[0], 2.5f, s.color);
+    else
+      dl->AddPolyline(pts.data(), static_cast<int>(pts.size()), s.color, 0, s.width);
   }
   for (const Line& h : hlines_) {
     if (log_y && h.v <= 0) continue;
@@ -351,7 +373,8 @@ void Plot::draw(ImDrawList* dl, ImVec2 min, ImVec2 max, double x0, double x1, ui
     for (size_t si = 0; si < series_.size(); ++si) {
       const bool off = hidden >> (si & 31) & 1;
       const float tw = text_size(fs, series_[si].label).x;
-      dl->AddRectFilled(ImVec2(x, y + fs * 0.2f), ImVec2(x + fs * 0.7f, y + fs * 0.9f), off ? kDim : series_[si].color, 2);
+      dl->AddRectFilled(ImVec2(x, y + fs * 0.2f), ImVec2(x + fs * 0.7f, y + fs * 0.9f), off ? kDim : series_[si].color,
+                        2);
       text(dl, fs, ImVec2(x + fs * 0.9f, y), off ? kDim : kText, series_[si].label);
       if (legend_boxes) legend_boxes->push_back(ImVec4(x, y, x + fs * 0.9f + tw, y + fs + 2));
       x += fs * 1.1f + tw + 8;
@@ -398,7 +421,9 @@ Result Plot::show(ImVec2 size) {
   const ImGuiIO& io = ImGui::GetIO();
   const ImVec2 m = io.MousePos;
   const bool categorical = !spec_.categories.empty();
-  auto data_x = [&](float px) { return vs.x0 + (static_cast<double>(px) - area.x) / std::max(1.0f, area.z - area.x) * (vs.x1 - vs.x0); };
+  auto data_x = [&](float px) {
+    return vs.x0 + (static_cast<double>(px) - area.x) / std::max(1.0f, area.z - area.x) * (vs.x1 - vs.x0);
+  };
   if (!hovered) return r;
   r.hovered = true;
   r.x = data_x(m.x);
@@ -407,15 +432,18 @@ Result Plot::show(ImVec2 size) {
   for (size_t i = 0; i < boxes.size(); ++i)
     if (m.x >= boxes[i].x && m.x <= boxes[i].z && m.y >= boxes[i].y && m.y <= boxes[i].w) {
       on_legend = true;
-      if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 16) vs.hidden ^= 1u << (i & 31);
+      if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 16)
+        vs.hidden ^= 1u << (i & 31);
     }
   if (spec_.interactive_x && !categorical) {
     const double span = vs.x1 - vs.x0;
     if (io.MouseWheel != 0) {
       const double k = std::pow(0.8, io.MouseWheel), cx = r.x;
       double n0 = cx - (cx - vs.x0) * k, n1 = cx + (vs.x1 - cx) * k;
-      if (n1 - n0 >= (fx1 - fx0) * 0.999) n0 = fx0, n1 = fx1;
-      else if (n1 - n0 < 2) n0 = cx - 1, n1 = cx + 1;
+      if (n1 - n0 >= (fx1 - fx0) * 0.999)
+        n0 = fx0, n1 = fx1;
+      else if (n1 - n0 < 2)
+        n0 = cx - 1, n1 = cx + 1;
       vs.x0 = n0, vs.x1 = n1, vs.zoomed = !(n0 == fx0 && n1 == fx1);
     }
     if (active && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 3)) {
@@ -444,9 +472,11 @@ Result Plot::show(ImVec2 size) {
       if ((vs.hidden >> (i & 31) & 1) || s.y.n == 0) continue;
       const double fi = categorical ? std::round(r.x) : std::round((r.x - s.y.x0) / s.y.dx);
       if (fi < 0 || fi >= static_cast<double>(s.y.n)) continue;
-      ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(s.color), "%s: %s", s.label.c_str(), short_number(s.y.at(static_cast<size_t>(fi))).c_str());
+      ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(s.color), "%s: %s", s.label.c_str(),
+                         short_number(s.y.at(static_cast<size_t>(fi))).c_str());
     }
-    if (!categorical && spec_.interactive_x) ImGui::TextDisabled("click: go there; wheel: zoom; drag: pan; double-click: reset");
+    if (!categorical && spec_.interactive_x)
+      ImGui::TextDisabled("click: go there; wheel: zoom; drag: pan; double-click: reset");
     ImGui::EndTooltip();
     r.clicked = ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.MouseDragMaxDistanceSqr[0] < 16;
   }

@@ -36,10 +36,18 @@ struct Column {
   }
   double x(size_t i) const { return x0 + dx * static_cast<double>(i); }
 };
-inline Column col(std::span<const float> v, double x0 = 0, double dx = 1) { return {v.data(), v.size(), Column::F32, x0, dx}; }
-inline Column col(std::span<const double> v, double x0 = 0, double dx = 1) { return {v.data(), v.size(), Column::F64, x0, dx}; }
-inline Column col(std::span<const int32_t> v, double x0 = 0, double dx = 1) { return {v.data(), v.size(), Column::I32, x0, dx}; }
-inline Column col(std::span<const uint32_t> v, double x0 = 0, double dx = 1) { return {v.data(), v.size(), Column::U32, x0, dx}; }
+inline Column col(std::span<const float> v, double x0 = 0, double dx = 1) {
+  return {v.data(), v.size(), Column::F32, x0, dx};
+}
+inline Column col(std::span<const double> v, double x0 = 0, double dx = 1) {
+  return {v.data(), v.size(), Column::F64, x0, dx};
+}
+inline Column col(std::span<const int32_t> v, double x0 = 0, double dx = 1) {
+  return {v.data(), v.size(), Column::I32, x0, dx};
+}
+inline Column col(std::span<const uint32_t> v, double x0 = 0, double dx = 1) {
+  return {v.data(), v.size(), Column::U32, x0, dx};
+}
 
 enum class Kind : uint8_t { Line, Bars, Points };
 enum class Scale : uint8_t { Linear, Log };
@@ -54,7 +62,7 @@ struct Series {
 };
 
 struct Spec {
-  std::string title;                    // drawn above the plot area ("" = none)
+  std::string title;  // drawn above the plot area ("" = none)
   std::string x_label, y_label;
   Scale y_scale = Scale::Linear;
   bool y_include_zero = true;           // linear scale: the y range reaches 0
@@ -62,7 +70,7 @@ struct Spec {
   std::vector<std::string> categories;  // categorical x: one slot per label (bars)
   bool interactive_x = true;            // wheel zooms x, drag pans, double-click resets
   bool legend = true;
-  float font_scale = 0.85f;             // tick and legend labels, relative to the UI font
+  float font_scale = 0.85f;  // tick and legend labels, relative to the UI font
 };
 
 struct Result {
@@ -94,7 +102,8 @@ class Plot {
     std::string label;
   };
   struct Frame;
-  void draw(ImDrawList* dl, ImVec2 min, ImVec2 max, double x0, double x1, uint32_t hidden, std::vector<ImVec4>* legend_boxes) const;
+  void draw(ImDrawList* dl, ImVec2 min, ImVec2 max, double x0, double x1, uint32_t hidden,
+            std::vector<ImVec4>* legend_boxes) const;
   void x_extent(double& x0, double& x1) const;
 
   ImGuiID id_;

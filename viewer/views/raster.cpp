@@ -16,7 +16,8 @@ struct Tex {
   int w = 0, h = 0;
   float alpha(float u, float v) const {
     if (!px) return 1;
-    const int x = std::clamp(static_cast<int>(u * static_cast<float>(w)), 0, w - 1), y = std::clamp(static_cast<int>(v * static_cast<float>(h)), 0, h - 1);
+    const int x = std::clamp(static_cast<int>(u * static_cast<float>(w)), 0, w - 1),
+              y = std::clamp(static_cast<int>(v * static_cast<float>(h)), 0, h - 1);
     return static_cast<float>(px[(static_cast<size_t>(y) * w + x) * 4 + 3]) / 255.0f;
   }
 };
@@ -32,7 +33,8 @@ bool top_left(ImVec2 a, ImVec2 b, bool ccw) {
 }  // namespace
 
 std::vector<uint8_t> rasterize(const ImDrawList& dl, int w, int h, float scale, ImU32 background) {
-  const int W = std::max(1, static_cast<int>(std::lround(static_cast<float>(w) * scale))), H = std::max(1, static_cast<int>(std::lround(static_cast<float>(h) * scale)));
+  const int W = std::max(1, static_cast<int>(std::lround(static_cast<float>(w) * scale))),
+            H = std::max(1, static_cast<int>(std::lround(static_cast<float>(h) * scale)));
   std::vector<float> img(static_cast<size_t>(W) * H * 3);
   const ImVec4 bg = ImGui::ColorConvertU32ToFloat4(background);
   for (size_t i = 0; i < img.size(); i += 3) img[i] = bg.x, img[i + 1] = bg.y, img[i + 2] = bg.z;
@@ -46,8 +48,10 @@ std::vector<uint8_t> rasterize(const ImDrawList& dl, int w, int h, float scale, 
   const ImDrawIdx* ib = dl.IdxBuffer.Data;
   for (const ImDrawCmd& cmd : dl.CmdBuffer) {
     if (cmd.UserCallback || cmd.ElemCount == 0) continue;
-    const int cx0 = std::max(0, static_cast<int>(cmd.ClipRect.x * scale)), cy0 = std::max(0, static_cast<int>(cmd.ClipRect.y * scale));
-    const int cx1 = std::min(W, static_cast<int>(std::ceil(cmd.ClipRect.z * scale))), cy1 = std::min(H, static_cast<int>(std::ceil(cmd.ClipRect.w * scale)));
+    const int cx0 = std::max(0, static_cast<int>(cmd.ClipRect.x * scale)),
+              cy0 = std::max(0, static_cast<int>(cmd.ClipRect.y * scale));
+    const int cx1 = std::min(W, static_cast<int>(std::ceil(cmd.ClipRect.z * scale))),
+              cy1 = std::min(H, static_cast<int>(std::ceil(cmd.ClipRect.w * scale)));
     for (unsigned int e = 0; e + 2 < cmd.ElemCount; e += 3) {
       const ImDrawVert* v[3];
       ImVec2 p[3];
@@ -70,10 +74,12 @@ std::vector<uint8_t> rasterize(const ImDrawList& dl, int w, int h, float scale, 
       for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) {
           const float fx = static_cast<float>(x) + 0.5f, fy = static_cast<float>(y) + 0.5f;
-          float w0 = edge(p[1], p[2], fx, fy) * inv, w1 = edge(p[2], p[0], fx, fy) * inv, w2 = edge(p[0], p[1], fx, fy) * inv;
+          float w0 = edge(p[1], p[2], fx, fy) * inv, w1 = edge(p[2], p[0], fx, fy) * inv,
+                w2 = edge(p[0], p[1], fx, fy) * inv;
           if (w0 < 0 || w1 < 0 || w2 < 0) continue;
           if ((w0 == 0 && !tl0) || (w1 == 0 && !tl1) || (w2 == 0 && !tl2)) continue;
-          const float u = w0 * v[0]->uv.x + w1 * v[1]->uv.x + w2 * v[2]->uv.x, t = w0 * v[0]->uv.y + w1 * v[1]->uv.y + w2 * v[2]->uv.y;
+          const float u = w0 * v[0]->uv.x + w1 * v[1]->uv.x + w2 * v[2]->uv.x,
+                      t = w0 * v[0]->uv.y + w1 * v[1]->uv.y + w2 * v[2]->uv.y;
           const float a = (w0 * c[0].w + w1 * c[1].w + w2 * c[2].w) * tex.alpha(u, t);
           if (a <= 0) continue;
           float* d = &img[(static_cast<size_t>(y) * W + x) * 3];
@@ -94,7 +100,9 @@ std::vector<uint8_t> rasterize(const ImDrawList& dl, int w, int h, float scale, 
 std::string encode_png(const std::vector<uint8_t>& rgba, int w, int h) {
   if (w <= 0 || h <= 0 || rgba.size() != static_cast<size_t>(w) * h * 4) return {};
   std::string out;
-  auto append = [](void* ctx, void* data, int size) { static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), static_cast<size_t>(size)); };
+  auto append = [](void* ctx, void* data, int size) {
+    static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), static_cast<size_t>(size));
+  };
   if (!stbi_write_png_to_func(append, &out, w, h, 4, rgba.data(), w * 4)) return {};
   return out;
 }
@@ -108,7 +116,8 @@ std::string render_png(int w, int h, const std::function<void(ImDrawList*, ImVec
   draw(&dl, ImVec2(0, 0), ImVec2(static_cast<float>(w), static_cast<float>(h)));
   const float scale = std::clamp(ImGui::GetIO().DisplayFramebufferScale.x, 1.0f, 3.0f);
   const std::vector<uint8_t> px = rasterize(dl, w, h, scale, background);
-  return encode_png(px, static_cast<int>(std::lround(static_cast<float>(w) * scale)), static_cast<int>(std::lround(static_cast<float>(h) * scale)));
+  return encode_png(px, static_cast<int>(std::lround(static_cast<float>(w) * scale)),
+                    static_cast<int>(std::lround(static_cast<float>(h) * scale)));
 }
 
 }  // namespace weecbs::viewer

@@ -19,7 +19,8 @@ std::vector<uint8_t> rasterize(const ImDrawList& dl, int w, int h, float scale, 
 
 // draw(dl, min, max) into a w x h offscreen list, rasterised at the display's framebuffer
 // scale; PNG bytes ("" on failure). Call inside a frame (it uses the current font).
-std::string render_png(int w, int h, const std::function<void(ImDrawList*, ImVec2, ImVec2)>& draw, ImU32 background = IM_COL32(16, 18, 22, 255));
+std::string render_png(int w, int h, const std::function<void(ImDrawList*, ImVec2, ImVec2)>& draw,
+                       ImU32 background = IM_COL32(16, 18, 22, 255));
 
 std::string encode_png(const std::vector<uint8_t>& rgba, int w, int h);
 

@@ -13,9 +13,9 @@
 namespace weecbs::viewer {
 namespace {
 
-constexpr ImU32 kG = IM_COL32(90, 150, 255, 255);     // g
-constexpr ImU32 kH = IM_COL32(80, 200, 120, 255);     // w_h * h
-constexpr ImU32 kC = IM_COL32(235, 90, 80, 255);      // w_h * r * c, and c
+constexpr ImU32 kG = IM_COL32(90, 150, 255, 255);      // g
+constexpr ImU32 kH = IM_COL32(80, 200, 120, 255);      // w_h * h
+constexpr ImU32 kC = IM_COL32(235, 90, 80, 255);       // w_h * r * c, and c
 constexpr ImU32 kBound = IM_COL32(240, 200, 60, 255);  // w_f * F_best
 constexpr ImU32 kOpenCol = IM_COL32(52, 152, 219, 255);
 constexpr ImU32 kFocalCol = IM_COL32(46, 204, 113, 255);
@@ -25,15 +25,19 @@ const char* search_outcome(const TraceSearch& s) { return s.aborted ? "aborted" 
 void search_row(Run& run, const TraceData& d, int sid) {
   const TraceSearch& s = d.searches[sid];
   char label[160];
-  std::snprintf(label, sizeof label, "#%d  a%d  %llu pops%s  %s  LB %d  c %d##s%d", sid, s.agent, static_cast<unsigned long long>(s.expanded),
-                s.pop_count < s.expanded ? "*" : "", search_outcome(s), s.lb, s.conflicts, sid);
+  std::snprintf(label, sizeof label, "#%d  a%d  %llu pops%s  %s  LB %d  c %d##s%d", sid, s.agent,
+                static_cast<unsigned long long>(s.expanded), s.pop_count < s.expanded ? "*" : "", search_outcome(s),
+                s.lb, s.conflicts, sid);
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(agent_color(s.agent)));
   if (ImGui::Selectable(label, run.cursor.search == sid)) select_search(run, sid, -1);
   ImGui::PopStyleColor();
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("low-level search %d for agent %d at CT node %d\n%d constraints, %llu expanded, %llu generated, %llu pops recorded%s", sid, s.agent, s.node,
-                      s.num_constraints, static_cast<unsigned long long>(s.expanded), static_cast<unsigned long long>(s.generated),
-                      static_cast<unsigned long long>(s.pop_count), s.pop_count < s.expanded ? " (* capped by --trace-pops)" : "");
+    ImGui::SetTooltip(
+        "low-level search %d for agent %d at CT node %d\n%d constraints, %llu expanded, %llu generated, %llu pops "
+        "recorded%s",
+        sid, s.agent, s.node, s.num_constraints, static_cast<unsigned long long>(s.expanded),
+        static_cast<unsigned long long>(s.generated), static_cast<unsigned long long>(s.pop_count),
+        s.pop_count < s.expanded ? " (* capped by --trace-pops)" : "");
 }
 
 void pop_controls(Run& run, int64_t n) {
@@ -57,7 +61,8 @@ void pop_controls(Run& run, int64_t n) {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
   float speed = static_cast<float>(p.speed);
-  if (ImGui::DragFloat("##popspeed", &speed, 1.0f, 1.0f, 100000.0f, "%.0f pops/s", ImGuiSliderFlags_Logarithmic)) p.speed = speed;
+  if (ImGui::DragFloat("##popspeed", &speed, 1.0f, 1.0f, 100000.0f, "%.0f pops/s", ImGuiSliderFlags_Logarithmic))
+    p.speed = speed;
   ImGui::SameLine();
   ImGui::Checkbox("loop##pop", &p.loop);
   long long pop = run.cursor.pop;
@@ -88,7 +93,8 @@ void draw_key_bar(const KeyParts& k, float width) {
     ImU32 col;
     const char* name;
   };
-  Part parts[3] = {{k.g, kG, "g"}, {k.wh_h, kH, k.kind == LowLevelKind::Focal ? "h" : "w_h h"}, {k.wh_r_c, kC, "w_h r c"}};
+  Part parts[3] = {
+      {k.g, kG, "g"}, {k.wh_h, kH, k.kind == LowLevelKind::Focal ? "h" : "w_h h"}, {k.wh_r_c, kC, "w_h r c"}};
   double at = 0;
   for (const Part& q : parts) {
     if (q.v <= 0) continue;
@@ -96,7 +102,8 @@ void draw_key_bar(const KeyParts& k, float width) {
     char buf[48];
     std::snprintf(buf, sizeof buf, "%s %g", q.name, q.v);
     const ImVec2 ts = ImGui::CalcTextSize(buf);
-    if (ts.x + 4 < X(at + q.v) - X(at)) dl->AddText(ImVec2(X(at) + 3, p.y + (h - ts.y) / 2), IM_COL32(10, 10, 10, 255), buf);
+    if (ts.x + 4 < X(at + q.v) - X(at))
+      dl->AddText(ImVec2(X(at) + 3, p.y + (h - ts.y) / 2), IM_COL32(10, 10, 10, 255), buf);
     at += q.v;
   }
   // f_open on the second row, the bound as a tick through both
@@ -108,7 +115,8 @@ void draw_key_bar(const KeyParts& k, float width) {
   if (ImGui::IsItemHovered()) {
     ImGui::BeginTooltip();
     if (k.lexicographic)
-      ImGui::Text("FOCAL compares c = %g first; on ties %s = %g", k.c, k.kind == LowLevelKind::WF ? "g + w_h h" : "f", k.secondary);
+      ImGui::Text("FOCAL compares c = %g first; on ties %s = %g", k.c, k.kind == LowLevelKind::WF ? "g + w_h h" : "f",
+                  k.secondary);
     else
       ImGui::Text("FOCAL key g + w_h h + w_h r c = %g + %g + %g = %g", k.g, k.wh_h, k.wh_r_c, k.primary);
     ImGui::Text("grey: OPEN key %g; yellow: focal bound w_f F_best = %g x %g = %g", k.f_open, k.w_f, k.f_best, k.bound);
@@ -123,14 +131,16 @@ void draw_replay_view(Run& run, ReplayUi& ui) {
   const int node = run.cursor.node;
   if (ui.follow && node != ui.followed_node) {
     ui.followed_node = node;
-    if (run.cursor.search < 0 && run.valid_node(node) && !d.nodes[node].searches.empty()) select_search(run, d.nodes[node].searches.front(), -1);
+    if (run.cursor.search < 0 && run.valid_node(node) && !d.nodes[node].searches.empty())
+      select_search(run, d.nodes[node].searches.front(), -1);
   }
 
   const float left_w = std::max(300.0f, ImGui::GetContentRegionAvail().x * 0.42f);
   ImGui::BeginChild("##replay_left", ImVec2(left_w, 0), false);
   ImGui::TextDisabled("OPEN by %s; %s", open_key_text(pol).c_str(), focal_order_text(pol).c_str());
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("low level %s, w_so %g, w_h %g, r %s; focal bound w_f = %g", to_string(pol.kind), pol.w_so, pol.w_h,
-                                              pol.r_infinite() ? "inf" : plot::short_number(pol.r).c_str(), pol.w_f());
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("low level %s, w_so %g, w_h %g, r %s; focal bound w_f = %g", to_string(pol.kind), pol.w_so,
+                      pol.w_h, pol.r_infinite() ? "inf" : plot::short_number(pol.r).c_str(), pol.w_f());
   if (!run.valid_node(node)) {
     ImGui::TextDisabled("select a CT node: its low-level searches are listed here");
     ImGui::EndChild();
@@ -150,7 +160,8 @@ void draw_replay_view(Run& run, ReplayUi& ui) {
     if (run.cursor.search != ui.listed_search) {  // scroll the list to a search selected elsewhere
       ui.listed_search = run.cursor.search;
       const auto it = std::find(ss.begin(), ss.end(), run.cursor.search);
-      if (it != ss.end()) ImGui::SetScrollY(static_cast<float>(it - ss.begin()) * ImGui::GetTextLineHeightWithSpacing());
+      if (it != ss.end())
+        ImGui::SetScrollY(static_cast<float>(it - ss.begin()) * ImGui::GetTextLineHeightWithSpacing());
     }
     ImGuiListClipper clip;
     clip.Begin(static_cast<int>(ss.size()));
@@ -174,27 +185,34 @@ void draw_replay_view(Run& run, ReplayUi& ui) {
   ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(agent_color(s.agent)), "search #%d, agent %d", sid, s.agent);
   const int64_t n = recorded_pops(d, sid);
   if (n == 0) {
-    ImGui::TextDisabled("%llu pops, none recorded (the trace's --trace-pops cap)", static_cast<unsigned long long>(s.expanded));
+    ImGui::TextDisabled("%llu pops, none recorded (the trace's --trace-pops cap)",
+                        static_cast<unsigned long long>(s.expanded));
     ImGui::EndChild();
     return;
   }
   if (static_cast<uint64_t>(n) < s.expanded)
-    ImGui::TextColored(ImVec4(1, 0.7f, 0.2f, 1), "first %lld of %llu pops recorded", static_cast<long long>(n), static_cast<unsigned long long>(s.expanded));
+    ImGui::TextColored(ImVec4(1, 0.7f, 0.2f, 1), "first %lld of %llu pops recorded", static_cast<long long>(n),
+                       static_cast<unsigned long long>(s.expanded));
   pop_controls(run, n);
   const ReplayCache& R = replay_state(run);
   const PopView v = pop_view(d, sid, run.cursor.pop);
   const KeyParts k = key_parts(pol, v);
-  ImGui::Text("pop %lld: %s t=%d  g %d  h %d  c %d", static_cast<long long>(run.cursor.pop), cell_text(d.grid, v.cell).c_str(), v.t, v.g, v.h, v.c);
+  ImGui::Text("pop %lld: %s t=%d  g %d  h %d  c %d", static_cast<long long>(run.cursor.pop),
+              cell_text(d.grid, v.cell).c_str(), v.t, v.g, v.h, v.c);
   ImGui::Text("OPEN %u  FOCAL %u  F_best %g  bound w_f F_best %g", v.open, v.focal, v.f_best, k.bound);
   if (v.f_open > k.bound + 1e-6 && run.cursor.pop < static_cast<int64_t>(R.bound_max.size()))
-    ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "f_open %g > bound: it entered FOCAL under the bound %g before F_best fell (g + w_h h is not monotone)",
-                       v.f_open, R.bound_max[run.cursor.pop]);
+    ImGui::TextColored(
+        ImVec4(1, 0.8f, 0.3f, 1),
+        "f_open %g > bound: it entered FOCAL under the bound %g before F_best fell (g + w_h h is not monotone)",
+        v.f_open, R.bound_max[run.cursor.pop]);
   draw_key_bar(k, ImGui::GetContentRegionAvail().x - 8);
   if (k.lexicographic)
-    ImGui::TextWrapped("Chosen: the fewest conflicts c = %g among the FOCAL nodes (OPEN key <= %g), ties by %s = %g.", k.c, k.bound,
-                       k.kind == LowLevelKind::WF ? "g + w_h h" : (k.kind == LowLevelKind::WO ? "f_open" : "f"), k.secondary);
+    ImGui::TextWrapped(
+        "Chosen: the fewest conflicts c = %g among the FOCAL nodes (OPEN key <= %g), ties by %s = %g.", k.c, k.bound,
+        k.kind == LowLevelKind::WF ? "g + w_h h" : (k.kind == LowLevelKind::WO ? "f_open" : "f"), k.secondary);
   else
-    ImGui::TextWrapped("Chosen: the smallest g + w_h h + w_h r c = %g + %g + %g = %g among the FOCAL nodes (f <= %g).", k.g, k.wh_h, k.wh_r_c, k.primary, k.bound);
+    ImGui::TextWrapped("Chosen: the smallest g + w_h h + w_h r c = %g + %g + %g = %g among the FOCAL nodes (f <= %g).",
+                       k.g, k.wh_h, k.wh_r_c, k.primary, k.bound);
   // trail
   const bool at_goal = s.found && run.cursor.pop == n - 1;
   bool matches = false;
@@ -205,15 +223,20 @@ void draw_replay_view(Run& run, ReplayUi& ui) {
   ImGui::TextDisabled("trail %zu cells%s%s", R.trail.size(), R.trail_complete ? "" : " (incomplete)",
                       at_goal ? (matches ? ", = the path returned" : ", differs from the path returned") : "");
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("The trace has pops, not parents: the trail steps back through earlier pops one move away with g - 1,\n"
-                      "taking the fewest conflicts, then the earliest (the parent the search keeps when the moves add the\n"
-                      "same conflicts). %d of its steps had more than one candidate.",
-                      R.ambiguous_steps);
-  ImGui::TextDisabled("expanded set: %lld cells, at most %u pops in one cell", static_cast<long long>(R.heat_cells), R.heat_max);
+    ImGui::SetTooltip(
+        "The trace has pops, not parents: the trail steps back through earlier pops one move away with g - 1,\n"
+        "taking the fewest conflicts, then the earliest (the parent the search keeps when the moves add the\n"
+        "same conflicts). %d of its steps had more than one candidate.",
+        R.ambiguous_steps);
+  ImGui::TextDisabled("expanded set: %lld cells, at most %u pops in one cell", static_cast<long long>(R.heat_cells),
+                      R.heat_max);
 
   // the pops around the cursor: FOCAL's order made visible
-  if (ImGui::BeginTable("##pops", 8, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollY,
-                        ImVec2(0, std::max(ImGui::GetContentRegionAvail().y, ImGui::GetTextLineHeightWithSpacing() * 4)))) {
+  if (ImGui::BeginTable(
+          "##pops", 8,
+          ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_BordersInnerV |
+              ImGuiTableFlags_ScrollY,
+          ImVec2(0, std::max(ImGui::GetContentRegionAvail().y, ImGui::GetTextLineHeightWithSpacing() * 4)))) {
     ImGui::TableSetupScrollFreeze(0, 1);
     for (const char* h : {"pop", "cell", "t", "g", "h", "c", "f_open", "FOCAL key"}) ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();
@@ -239,8 +262,10 @@ void draw_replay_view(Run& run, ReplayUi& ui) {
       ImGui::Text("%g", w.f_open);
       ImGui::TableNextColumn();
       const KeyParts wk = key_parts(pol, w);
-      if (wk.lexicographic) ImGui::Text("(%g, %g)", wk.primary, wk.secondary);
-      else ImGui::Text("%g", wk.primary);
+      if (wk.lexicographic)
+        ImGui::Text("(%g, %g)", wk.primary, wk.secondary);
+      else
+        ImGui::Text("%g", wk.primary);
     }
     ImGui::EndTable();
   }
@@ -275,7 +300,9 @@ void draw_replay_view(Run& run, ReplayUi& ui) {
     sp.y_include_zero = false;
     plot::Plot p("##fbest", sp);
     p.line("w_f F_best", plot::col(std::span<const float>(R.bound.data(), R.bound.size())), kBound);
-    if (pol.kind == LowLevelKind::WO) p.line("its max so far", plot::col(std::span<const float>(R.bound_max.data(), R.bound_max.size())), IM_COL32(240, 150, 60, 255), 1);
+    if (pol.kind == LowLevelKind::WO)
+      p.line("its max so far", plot::col(std::span<const float>(R.bound_max.data(), R.bound_max.size())),
+             IM_COL32(240, 150, 60, 255), 1);
     p.line("F_best", plot::col(std::span<const float>(P.f_best.data() + b, un)), IM_COL32(200, 200, 210, 255));
     p.points("popped f_open", plot::col(std::span<const float>(P.f_open.data() + b, un)), kOpenCol);
     if (pol.kind == LowLevelKind::WF && pol.r_infinite())  // FOCAL's tie key after c

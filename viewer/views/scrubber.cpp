@@ -15,8 +15,10 @@ void advance_playback(Run& run, double dt) {
   double& t = run.cursor.t;
   t += dt * p.speed;
   if (t >= end) {
-    if (p.loop && end > 0) t = std::fmod(t, end);
-    else t = end, p.playing = false;
+    if (p.loop && end > 0)
+      t = std::fmod(t, end);
+    else
+      t = end, p.playing = false;
   }
 }
 
@@ -50,7 +52,8 @@ void draw_scrubber(Run& run) {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5);
   float speed = static_cast<float>(p.speed);
-  if (ImGui::DragFloat("##speed", &speed, 0.05f, 0.1f, 50.0f, "%.1f steps/s", ImGuiSliderFlags_Logarithmic)) p.speed = speed;
+  if (ImGui::DragFloat("##speed", &speed, 0.05f, 0.1f, 50.0f, "%.1f steps/s", ImGuiSliderFlags_Logarithmic))
+    p.speed = speed;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("playback speed (drag)");
   ImGui::SameLine();
   ImGui::Checkbox("loop", &p.loop);

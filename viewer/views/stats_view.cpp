@@ -61,13 +61,16 @@ void draw_stats(Run& run) {
     row("low level", "%s", to_string(o.policy.kind));
     row("w_so", "%g", o.policy.w_so);
     row("w_h", "%g", o.policy.w_h);
-    if (std::isinf(o.policy.r)) row("r", "inf");
-    else row("r", "%g", o.policy.r);
+    if (std::isinf(o.policy.r))
+      row("r", "inf");
+    else
+      row("r", "%g", o.policy.r);
     row("w_f (focal bound)", "%g", o.policy.w_f());
     row("LB mode", "%s", to_string(o.policy.lb));
     row("target conflicts in c", "%s", o.target_conflicts ? "yes" : "no");
     row("prioritize / bypass", "%s / %s", o.prioritize ? "on" : "off", o.bypass ? "on" : "off");
-    row("target / corridor reasoning", "%s / %s", o.target_reasoning ? "on" : "off", o.corridor_reasoning ? "on" : "off");
+    row("target / corridor reasoning", "%s / %s", o.target_reasoning ? "on" : "off",
+        o.corridor_reasoning ? "on" : "off");
     row("rectangle reasoning", "%s", o.rectangle_reasoning ? to_string(o.rectangle_kind) : "off");
     row("CT heuristic h", "%s", to_string(o.heuristic));
     row("time limit", "%g s", o.time_limit);
@@ -83,19 +86,24 @@ void draw_stats(Run& run) {
     row("bypasses", "%lld", ll(s.bypasses));
     row("splits card./semi/non", "%lld / %lld / %lld", ll(s.cardinal), ll(s.semi), ll(s.non));
     row("target / corridor splits", "%lld / %lld", ll(s.target_splits), ll(s.corridor_splits));
-    if (s.heuristic_ll_calls) row("h: two-agent CBS LL calls / expanded", "%lld / %lld", ll(s.heuristic_ll_calls), ll(s.heuristic_ll_expanded));
+    if (s.heuristic_ll_calls)
+      row("h: two-agent CBS LL calls / expanded", "%lld / %lld", ll(s.heuristic_ll_calls), ll(s.heuristic_ll_expanded));
     row("LL calls", "%lld", ll(s.ll_calls));
     row("LL expanded / generated", "%lld / %lld", ll(s.ll_expanded), ll(s.ll_generated));
-    row("LL expanded per call", "%.1f", s.ll_calls ? static_cast<double>(s.ll_expanded) / static_cast<double>(s.ll_calls) : 0.0);
+    row("LL expanded per call", "%.1f",
+        s.ll_calls ? static_cast<double>(s.ll_expanded) / static_cast<double>(s.ll_calls) : 0.0);
     ImGui::EndTable();
   }
   section("trace");
-  ImGui::Text("%d CT nodes, %zu searches, %lld pops recorded", run.nodes(), d.searches.size(), static_cast<long long>(d.total_pops_recorded()));
+  ImGui::Text("%d CT nodes, %zu searches, %lld pops recorded", run.nodes(), d.searches.size(),
+              static_cast<long long>(d.total_pops_recorded()));
   ImGui::Text("model memory about %.1f MB", static_cast<double>(d.bytes()) / 1048576.0);
   const TraceTruncation& t = d.truncation;
   if (t.any())
-    ImGui::TextColored(ImVec4(1, 0.7f, 0.2f, 1), "truncated: %llu pops, %llu searches, %llu node records dropped", static_cast<unsigned long long>(t.pops_dropped),
-                       static_cast<unsigned long long>(t.searches_dropped), static_cast<unsigned long long>(t.nodes_dropped));
+    ImGui::TextColored(ImVec4(1, 0.7f, 0.2f, 1), "truncated: %llu pops, %llu searches, %llu node records dropped",
+                       static_cast<unsigned long long>(t.pops_dropped),
+                       static_cast<unsigned long long>(t.searches_dropped),
+                       static_cast<unsigned long long>(t.nodes_dropped));
   ImGui::TextDisabled("%s  %s", d.solver_version.c_str(), run.source_path.c_str());
 }
 

@@ -31,8 +31,10 @@ Charts charts_of(const std::vector<SweepRow>& rows) {
     c.rt.push_back(ok ? static_cast<float>(s.runtime_s) : 0);
     c.ratio.push_back(r.done && s.status == Status::Solved ? static_cast<float>(s.lb_ratio()) : 0);
     c.speed.push_back(static_cast<float>(speedup(rows, i)));
-    c.cols.push_back(r.setting.kind == LowLevelKind::Focal ? IM_COL32(170, 170, 180, 255)
-                                                           : ramp_color(0.15f + 0.8f * static_cast<float>(i) / static_cast<float>(std::max<size_t>(1, rows.size() - 1))));
+    c.cols.push_back(r.setting.kind == LowLevelKind::Focal
+                         ? IM_COL32(170, 170, 180, 255)
+                         : ramp_color(0.15f + 0.8f * static_cast<float>(i) /
+                                                  static_cast<float>(std::max<size_t>(1, rows.size() - 1))));
   }
   return c;
 }
@@ -81,10 +83,13 @@ SweepActions draw_sweep_view(SweepUi& ui, const SweepJob* job, const Run* run, b
   ImGui::InputText("w_h values", ui.whs, sizeof ui.whs);
   ImGui::SameLine();
   ImGui::Checkbox("EECBS baseline", &ui.baseline);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("a first row with the standard low level (focal: FOCAL by c, w_h = 1): the paper's r = inf, w_h = - row");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "a first row with the standard low level (focal: FOCAL by c, w_h = 1): the paper's r = inf, w_h = - row");
   ImGui::SameLine();
   ImGui::Checkbox("adaptive", &ui.adaptive);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("a last row with --r adaptive: the solver picks r per low-level search (docs/solver.md)");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("a last row with --r adaptive: the solver picks r per low-level search (docs/solver.md)");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(ImGui::GetFontSize() * 4);
   ImGui::InputDouble("s limit", &ui.time_limit, 0, 0, "%.0f");
@@ -114,23 +119,28 @@ SweepActions draw_sweep_view(SweepUi& ui, const SweepJob* job, const Run* run, b
   }
   if (running) {
     const int cur = job->current();
-    ImGui::Text("%s: %s (%d of %zu), %.1f s", ui.title.c_str(), cur >= 0 ? ui.rows[cur].setting.label.c_str() : "starting", cur + 1, ui.rows.size(), job->elapsed());
-    if (other_job_running) ImGui::TextColored(ImVec4(1, 0.7f, 0.2f, 1), "a solve runs at the same time: runtimes are not comparable");
+    ImGui::Text("%s: %s (%d of %zu), %.1f s", ui.title.c_str(),
+                cur >= 0 ? ui.rows[cur].setting.label.c_str() : "starting", cur + 1, ui.rows.size(), job->elapsed());
+    if (other_job_running)
+      ImGui::TextColored(ImVec4(1, 0.7f, 0.2f, 1), "a solve runs at the same time: runtimes are not comparable");
   } else if (!ui.title.empty()) {
     ImGui::TextDisabled("%s%s", ui.title.c_str(), ui.cancelled ? " (cancelled)" : "");
   } else if (run) {
-    ImGui::TextDisabled("sweep %s: %d agents, %s, w_so %g", run->label.c_str(), run->data->agents(), to_string(run->data->params.solver.high_level),
-                        run->data->params.solver.policy.w_so);
+    ImGui::TextDisabled("sweep %s: %d agents, %s, w_so %g", run->label.c_str(), run->data->agents(),
+                        to_string(run->data->params.solver.high_level), run->data->params.solver.policy.w_so);
   }
   if (ui.rows.empty()) return a;
 
   const float row_h = ImGui::GetTextLineHeightWithSpacing();
-  const float table_h = std::min(row_h * (static_cast<float>(ui.rows.size()) + 1.6f), ImGui::GetContentRegionAvail().y * 0.45f);
-  if (ImGui::BeginTable("##sweep", 12, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_ScrollY | ImGuiTableFlags_ScrollX,
+  const float table_h =
+      std::min(row_h * (static_cast<float>(ui.rows.size()) + 1.6f), ImGui::GetContentRegionAvail().y * 0.45f);
+  if (ImGui::BeginTable("##sweep", 12,
+                        ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingFixedFit |
+                            ImGuiTableFlags_ScrollY | ImGuiTableFlags_ScrollX,
                         ImVec2(0, table_h))) {
     ImGui::TableSetupScrollFreeze(0, 1);
-    for (const char* h : {"setting", "status", "CT expanded", "CT generated (bypasses)", "LL nodes", "LL per call", "runtime s", "cost", "LB", "cost/LB",
-                          "speed-up", ""})
+    for (const char* h : {"setting", "status", "CT expanded", "CT generated (bypasses)", "LL nodes", "LL per call",
+                          "runtime s", "cost", "LB", "cost/LB", "speed-up", ""})
       ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();
     for (size_t i = 0; i < ui.rows.size(); ++i) {
@@ -140,8 +150,10 @@ SweepActions draw_sweep_view(SweepUi& ui, const SweepJob* job, const Run* run, b
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(r.setting.label.c_str());
       ImGui::TableNextColumn();
-      if (r.done) ImGui::TextColored(status_color(s.status), "%s", row_status(r, running));
-      else ImGui::TextDisabled("%s", row_status(r, running));
+      if (r.done)
+        ImGui::TextColored(status_color(s.status), "%s", row_status(r, running));
+      else
+        ImGui::TextDisabled("%s", row_status(r, running));
       if (!r.started) {
         for (int k = 0; k < 9; ++k) ImGui::TableNextColumn();
       } else {
@@ -156,21 +168,28 @@ SweepActions draw_sweep_view(SweepUi& ui, const SweepJob* job, const Run* run, b
         ImGui::TableNextColumn();
         ImGui::Text("%.3f", s.runtime_s);
         ImGui::TableNextColumn();
-        if (s.cost >= 0) ImGui::Text("%lld", static_cast<long long>(s.cost));
-        else ImGui::TextDisabled("-");
+        if (s.cost >= 0)
+          ImGui::Text("%lld", static_cast<long long>(s.cost));
+        else
+          ImGui::TextDisabled("-");
         ImGui::TableNextColumn();
         ImGui::Text("%lld", static_cast<long long>(s.lb));
         ImGui::TableNextColumn();
-        if (s.cost >= 0) ImGui::Text("%.4f", s.lb_ratio());
-        else ImGui::TextDisabled("-");
+        if (s.cost >= 0)
+          ImGui::Text("%.4f", s.lb_ratio());
+        else
+          ImGui::TextDisabled("-");
         ImGui::TableNextColumn();
-        if (const double sp = speedup(ui.rows, i); sp > 0) ImGui::Text("%.2f", sp);
-        else ImGui::TextDisabled("-");
+        if (const double sp = speedup(ui.rows, i); sp > 0)
+          ImGui::Text("%.2f", sp);
+        else
+          ImGui::TextDisabled("-");
       }
       ImGui::TableNextColumn();
       ImGui::PushID(static_cast<int>(i));
       if (!running && ImGui::SmallButton("open")) a.open_row = static_cast<int>(i);
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("solve this setting again with a trace, as a new run (to replay or compare)");
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("solve this setting again with a trace, as a new run (to replay or compare)");
       ImGui::PopID();
     }
     ImGui::EndTable();
@@ -191,10 +210,12 @@ SweepActions draw_sweep_view(SweepUi& ui, const SweepJob* job, const Run* run, b
 void draw_sweep_summary(ImDrawList* dl, ImVec2 min, ImVec2 max, const SweepUi& ui) {
   const float fs = ImGui::GetFontSize();
   ImVec2 p(min.x + 12, min.y + 10);
-  dl->AddText(ImGui::GetFont(), fs * 1.15f, p, IM_COL32(230, 232, 240, 255), (ui.title.empty() ? std::string("r sweep") : ui.title).c_str());
+  dl->AddText(ImGui::GetFont(), fs * 1.15f, p, IM_COL32(230, 232, 240, 255),
+              (ui.title.empty() ? std::string("r sweep") : ui.title).c_str());
   p.y += fs * 1.6f;
   // the table as aligned text
-  const char* heads[] = {"setting", "status", "CT exp", "CT gen (byp)", "LL nodes", "LL/call", "runtime s", "cost", "LB", "cost/LB", "speed-up"};
+  const char* heads[] = {"setting",   "status", "CT exp", "CT gen (byp)", "LL nodes", "LL/call",
+                         "runtime s", "cost",   "LB",     "cost/LB",      "speed-up"};
   const float colw[] = {8, 6, 5, 7.5f, 6.5f, 5, 5.5f, 5, 5, 5, 5};
   auto row = [&](const std::vector<std::string>& cells, ImU32 col) {
     float x = p.x;
@@ -214,15 +235,18 @@ void draw_sweep_summary(ImDrawList* dl, ImVec2 min, ImVec2 max, const SweepUi& u
       continue;
     }
     std::snprintf(b[0], sizeof b[0], "%lld", static_cast<long long>(s.hl_expanded));
-    std::snprintf(b[1], sizeof b[1], "%lld (%lld)", static_cast<long long>(s.hl_generated), static_cast<long long>(s.bypasses));
+    std::snprintf(b[1], sizeof b[1], "%lld (%lld)", static_cast<long long>(s.hl_generated),
+                  static_cast<long long>(s.bypasses));
     std::snprintf(b[2], sizeof b[2], "%lld", static_cast<long long>(s.ll_expanded));
-    std::snprintf(b[3], sizeof b[3], "%.0f", s.ll_calls ? static_cast<double>(s.ll_expanded) / static_cast<double>(s.ll_calls) : 0.0);
+    std::snprintf(b[3], sizeof b[3], "%.0f",
+                  s.ll_calls ? static_cast<double>(s.ll_expanded) / static_cast<double>(s.ll_calls) : 0.0);
     std::snprintf(b[4], sizeof b[4], "%.3f", s.runtime_s);
     std::snprintf(b[5], sizeof b[5], "%lld", static_cast<long long>(s.cost));
     std::snprintf(b[6], sizeof b[6], "%lld", static_cast<long long>(s.lb));
     std::snprintf(b[7], sizeof b[7], "%.4f", s.lb_ratio());
     std::snprintf(b[8], sizeof b[8], "%.2f", speedup(ui.rows, i));
-    row({r.setting.label, to_string(s.status), b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7], b[8]}, IM_COL32(220, 222, 230, 255));
+    row({r.setting.label, to_string(s.status), b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7], b[8]},
+        IM_COL32(220, 222, 230, 255));
   }
   p.y += fs * 0.5f;
   const Charts c = charts_of(ui.rows);

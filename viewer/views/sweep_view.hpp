@@ -19,10 +19,10 @@ struct SweepUi {
   bool baseline = true;
   bool adaptive = true;  // an "r=adaptive" row
   double time_limit = 60;
-  std::string error;            // a bad list, shown under the inputs
-  std::vector<SweepRow> rows;   // the running or last sweep's rows (copied each frame while it runs)
-  SweepRequest request;         // what they were run with
-  std::string title;            // "den312d-random-1, k = 150, eecbs, w_so = 2"
+  std::string error;           // a bad list, shown under the inputs
+  std::vector<SweepRow> rows;  // the running or last sweep's rows (copied each frame while it runs)
+  SweepRequest request;        // what they were run with
+  std::string title;           // "den312d-random-1, k = 150, eecbs, w_so = 2"
   bool cancelled = false;
 };
 

@@ -11,8 +11,7 @@ struct InputError : std::runtime_error {
   int column = 0;  // 1-based; 0 when unknown
 
   InputError(std::string file_, int line_, int column_, const std::string& what)
-      : std::runtime_error(format(file_, line_, column_, what)),
-        file(std::move(file_)), line(line_), column(column_) {}
+      : std::runtime_error(format(file_, line_, column_, what)), file(std::move(file_)), line(line_), column(column_) {}
 
   static std::string format(const std::string& f, int l, int c, const std::string& what) {
     std::string s = f.empty() ? std::string("<input>") : f;

@@ -13,7 +13,7 @@ struct Grid {
   std::vector<uint8_t> free;       // 1 = traversable
   std::vector<int32_t> adj_begin;  // CSR adjacency: neighbours of c are adj[adj_begin[c] .. adj_begin[c+1])
   std::vector<int32_t> adj;
-  std::string name;                // file name the grid came from (for messages and traces)
+  std::string name;  // file name the grid came from (for messages and traces)
 
   int cells() const { return width * height; }
   int cell(int row, int col) const { return row * width + col; }

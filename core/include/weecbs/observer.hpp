@@ -25,7 +25,9 @@ struct LLBegin {
   int num_constraints = 0;
   const Policy* policy = nullptr;  // this search's (with --r adaptive, its r is the one chosen)
   // The wf r the search runs with; NaN for the other policies.
-  double r() const { return policy && policy->kind == LowLevelKind::WF ? policy->r : std::numeric_limits<double>::quiet_NaN(); }
+  double r() const {
+    return policy && policy->kind == LowLevelKind::WF ? policy->r : std::numeric_limits<double>::quiet_NaN();
+  }
 };
 
 struct LLPop {

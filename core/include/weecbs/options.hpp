@@ -36,16 +36,16 @@ struct SolverOptions {
   bool target_conflicts = false;  // count "target" conflicts in the low level (the paper's original code)
   bool prioritize = true;         // classify conflicts with MDDs and split cardinal ones first
   bool bypass = true;
-  bool target_reasoning = true;   // length constraints for agents resting at their goals
-  bool corridor_reasoning = true; // range constraints for agents crossing a corridor
-  bool rectangle_reasoning = true;// barrier constraints for agents crossing a rectangle
+  bool target_reasoning = true;     // length constraints for agents resting at their goals
+  bool corridor_reasoning = true;   // range constraints for agents crossing a corridor
+  bool rectangle_reasoning = true;  // barrier constraints for agents crossing a rectangle
   RectangleKind rectangle_kind = RectangleKind::RM;
   HeuristicKind heuristic = HeuristicKind::WDG;
   uint64_t seed = 0;
-  double time_limit = 60;         // seconds on `clock`, including preprocessing
+  double time_limit = 60;  // seconds on `clock`, including preprocessing
   SolverClock clock = SolverClock::Wall;
-  int64_t node_limit = -1;        // CT nodes generated (-1: none)
-  int64_t memory_limit_mb = -1;   // approximate solver memory (-1: none)
+  int64_t node_limit = -1;       // CT nodes generated (-1: none)
+  int64_t memory_limit_mb = -1;  // approximate solver memory (-1: none)
 
   double w_so() const { return policy.w_so; }
 };

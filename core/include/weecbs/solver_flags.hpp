@@ -14,9 +14,9 @@ namespace weecbs {
 // What the solver flags set: the options, the instance and the trace's recording limits.
 struct SolverFlags {
   SolverOptions options;
-  std::string map, scen;       // empty: not given
-  int agents = -1;             // -1: not given
-  long long trace_pops = -1;   // --trace-pops (-1 all, 0 none, N first N per search)
+  std::string map, scen;      // empty: not given
+  int agents = -1;            // -1: not given
+  long long trace_pops = -1;  // --trace-pops (-1 all, 0 none, N first N per search)
   long long trace_max_events = -1;
   bool suboptimality_given = false;
 };
@@ -25,12 +25,12 @@ enum class FlagValue : uint8_t { None, Number, Integer, Choice, File };
 enum class FlagGroup : uint8_t { Instance, Solver, Trace };
 
 struct SolverFlag {
-  const char* name;      // "--time-limit"
-  const char* alias;     // "-t", or nullptr
+  const char* name;   // "--time-limit"
+  const char* alias;  // "-t", or nullptr
   FlagGroup group;
   FlagValue kind;
-  const char* value;     // the value in the usage ("SEC", "sg|rm"), nullptr for a switch
-  const char* help;      // the usage line ('\n' continues on the next line)
+  const char* value;  // the value in the usage ("SEC", "sg|rm"), nullptr for a switch
+  const char* help;   // the usage line ('\n' continues on the next line)
   // Sets `f` from the value (ignored for a switch); throws UsageError naming `flag`.
   void (*set)(SolverFlags& f, const std::string& flag, const std::string& value);
   // Appends " --name value" to `out` when `o` needs it to be reproduced (nullptr: the flag

@@ -25,7 +25,7 @@ struct TraceOptions {
   std::string path;
   TraceFormat format = TraceFormat::Json;
   long long max_pops_per_search = -1;  // -1 all, 0 none
-  long long max_events = -1;           // -1 unlimited; CT nodes, searches and pops each count one; CT nodes are never dropped
+  long long max_events = -1;  // -1 unlimited; CT nodes, searches and pops each count one; CT nodes are never dropped
 };
 
 class TraceSink {

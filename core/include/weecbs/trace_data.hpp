@@ -79,7 +79,8 @@ struct PopColumns {
   std::vector<uint32_t> open, focal;
   size_t size() const { return cell.size(); }
   void clear();
-  void push(int32_t cell_, int32_t t_, int32_t g_, int32_t h_, int32_t c_, double fo, double ff, uint32_t o, uint32_t f, double fb);
+  void push(int32_t cell_, int32_t t_, int32_t g_, int32_t h_, int32_t c_, double fo, double ff, uint32_t o, uint32_t f,
+            double fb);
   size_t bytes() const { return size() * (5 * 4 + 3 * 4 + 2 * 4); }
 };
 
@@ -118,7 +119,7 @@ class TraceData {
   std::vector<TraceNode> nodes;  // by id
   std::vector<Constraint> constraints;
   std::vector<TraceDelta> deltas;
-  std::vector<int32_t> cells;  // all path cells
+  std::vector<int32_t> cells;         // all path cells
   std::vector<TraceSearch> searches;  // by id
   PopColumns pops;
   std::vector<int32_t> expansions;  // node ids in expansion order
@@ -132,7 +133,8 @@ class TraceData {
   void set_node(const TraceNode& n, std::span<const Constraint> cons, std::span<const TraceDelta> ds);
   void mark_expanded(int node, int order, Queue q, const Conflict* split);
   void mark_solution(int node, Queue q);
-  TraceSearch& begin_search(int id, int node, int agent, int num_constraints, double r = std::numeric_limits<double>::quiet_NaN());  // r: NaN unless wf
+  TraceSearch& begin_search(int id, int node, int agent, int num_constraints,
+                            double r = std::numeric_limits<double>::quiet_NaN());  // r: NaN unless wf
 
   // --- queries the viewer needs ---
   std::span<const int32_t> path_cells(const TracePath& p) const { return {cells.data() + p.begin, p.size}; }
@@ -144,8 +146,12 @@ class TraceData {
   std::vector<Conflict> conflicts_at(int node) const;
   // Constraints on the branch from the root to the node (all agents).
   std::vector<Constraint> constraints_at(int node) const;
-  std::span<const TraceDelta> deltas_of(int node) const { return {deltas.data() + nodes[node].delta_begin, nodes[node].delta_count}; }
-  std::span<const Constraint> constraints_of(int node) const { return {constraints.data() + nodes[node].cons_begin, nodes[node].cons_count}; }
+  std::span<const TraceDelta> deltas_of(int node) const {
+    return {deltas.data() + nodes[node].delta_begin, nodes[node].delta_count};
+  }
+  std::span<const Constraint> constraints_of(int node) const {
+    return {constraints.data() + nodes[node].cons_begin, nodes[node].cons_count};
+  }
   std::span<const int32_t> searches_of(int node) const { return nodes[node].searches; }
   struct PopRange {
     uint64_t begin = 0, count = 0;
