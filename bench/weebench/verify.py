@@ -4,6 +4,10 @@ Node counts are deterministic (same solver, flags, instance and seed give the sa
 a rerun must give the same CT expansions, LL expansions and cost. A row names its flags (the
 `flags` column); rows written before that column existed get theirs rebuilt from the row's
 parameter columns.
+
+The rerun gets a limit SLACK times the row's: a solved run's search does not depend on its limit
+(the limit only stops it), and a rerun on a busy machine, or by an old binary that only has the
+wall clock, must not time out where the original solved.
 """
 import os
 import random
@@ -14,6 +18,17 @@ import tempfile
 from . import csvlog, params as P, solvers, stats as St
 
 CHECKED = ("hl_expanded", "ll_expanded", "cost")
+SLACK = 10
+LIMIT_FLAGS = ("--time-limit", "-t")
+
+
+def relaxed(flag_list, limit):
+    """flag_list with its time limit raised to SLACK * limit."""
+    out = list(flag_list)
+    for i, f in enumerate(out[:-1]):
+        if f in LIMIT_FLAGS:
+            out[i + 1] = f"{limit * SLACK:g}"
+    return out
 
 
 def flags_of(row):
@@ -53,17 +68,17 @@ def rerun(row, binary, data_dir, tmp):
         os.unlink(out)
     m = os.path.join(data_dir, "maps", row["map"])
     sc = os.path.join(data_dir, f"scen-{row['scen_kind']}", row["scen"])
-    argv = solvers.command(kind, binary, m, sc, int(row["agents"]), out, flags_of(row))
     limit = float(row["time_limit"])
+    argv = solvers.command(kind, binary, m, sc, int(row["agents"]), out, relaxed(flags_of(row), limit))
     try:
-        p = subprocess.run(argv, capture_output=True, text=True, timeout=limit * 1.5 + 90)
+        p = subprocess.run(argv, capture_output=True, text=True, timeout=limit * SLACK * 1.5 + 90)
     except subprocess.TimeoutExpired:
         return None, "hung"
     got = solvers.read_csv_last(out)
     if not got or not solvers.exit_ok(kind, p.returncode):
         return None, f"exit {p.returncode}: {' '.join((p.stderr or p.stdout).split())[-200:]}"
     if kind != "weecbs":
-        got, _ = solvers.ref_row(got, limit)
+        got, _ = solvers.ref_row(got, limit * SLACK)
     return got, ""
 
 

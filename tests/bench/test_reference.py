@@ -129,6 +129,14 @@ class OldRows(unittest.TestCase):
         self.assertEqual(verify.flags_of(row), P.solver_args(want))
         self.assertEqual(verify.flags_of(dict(row, flags="--r 5 --time-limit '1'")), ["--r", "5", "--time-limit", "1"])
 
+    def test_rerun_limit_has_slack(self):
+        from weebench import verify
+        # a solved row's search does not depend on its limit: the rerun may take longer on a busy machine
+        self.assertEqual(verify.relaxed(["--r", "5", "--time-limit", "10", "--seed", "0"], 10.0),
+                         ["--r", "5", "--time-limit", str(10 * verify.SLACK), "--seed", "0"])
+        self.assertEqual(verify.relaxed(["-t", "60", "--suboptimality", "2"], 60.0),
+                         ["-t", str(60 * verify.SLACK), "--suboptimality", "2"])
+
 
 class Figures(unittest.TestCase):
     def test_grid_reasoning_and_ct_node_figures(self):
