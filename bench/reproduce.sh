@@ -15,7 +15,9 @@
 # tableA1-wso2-ref with the authors' W-EECBS when WEECBS_REFERENCE_W names its binary. Results
 # in out/bench/<solver commit>/p-<sweep>/; the CSVs are copied to docs/results/protocol/runs/
 # after each sweep (so they can be committed as they grow) and the report is written to
-# docs/results/protocol/. Interrupt and rerun at will: finished runs are never redone.
+# docs/results/protocol/. Interrupt and rerun at will: finished runs are never redone. A fresh
+# checkout resumes from those CSVs with a snapshot of the commit that made them:
+#   WEECBS_SOLVER="$(bench/snapshot.sh 0d54557)" PROTOCOL=1 bench/reproduce.sh
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bench="$root/bench/bench"
@@ -47,6 +49,13 @@ if [ "${PROTOCOL:-0}" = 1 ]; then
   csvs=()
   for s in "${psweeps[@]}"; do
     if [ "${REPORT_ONLY:-0}" != 1 ]; then
+      # A fresh checkout resumes from the committed CSV when this solver commit made its rows
+      # (a -ref sweep's rows are the authors' code's: those are taken as they are).
+      if [ ! -f "$out/p-$s/results.csv" ] && [ -f "$pruns/$s.csv" ] && \
+         "$bench" commits "$pruns/$s.csv" --check "$commit" > /dev/null; then
+        mkdir -p "$out/p-$s" && cp "$pruns/$s.csv" "$out/p-$s/results.csv"
+        echo "reproduce: $s resumes from $pruns/$s.csv" >&2
+      fi
       "$bench" run "$root/bench/sweeps/$s.toml" -j "${JOBS:-2}" --out "$out/p-$s" ${ref_w:+--reference-w "$ref_w"}
       cp "$out/p-$s/results.csv" "$pruns/.$s.csv.tmp" && mv "$pruns/.$s.csv.tmp" "$pruns/$s.csv"
     fi

@@ -131,9 +131,7 @@ def cmd_verify(args):
     refs = _refs(args)
     binaries = {"weecbs": args.solver or paths.default_solver(), "eecbs-ref": refs["reference"],
                 "w-eecbs-ref": refs["reference_w"]}
-    from . import csvlog
-    made = sorted({r["commit"] for r in csvlog.read_many(args.csv)
-                   if (r.get("solver_kind") or "weecbs") == "weecbs" and r.get("commit")})
+    made = _our_commits(args.csv)
     now = paths.solver_commit(binaries["weecbs"])
     if made and now and made != [now]:
         print(f"verify: note: rows made by solver commit {', '.join(c[:12] for c in made)}, rerun with {now[:12]}; "
@@ -144,6 +142,22 @@ def cmd_verify(args):
         print(f"MISMATCH {line}", file=sys.stderr)
     print(f"verify: {n} solved rows rerun, {n - len(bad)} the same, {len(bad)} differ")
     return 1 if bad else 0
+
+
+def _our_commits(csv_paths):
+    """The solver commits of the rows our solver made (not the authors' code's)."""
+    from . import csvlog
+    return sorted({r["commit"] for r in csvlog.read_many(csv_paths)
+                   if (r.get("solver_kind") or "weecbs") == "weecbs" and r.get("commit")})
+
+
+def cmd_commits(args):
+    made = _our_commits(args.csv)
+    for c in made:
+        print(c)
+    if args.check is None:
+        return 0
+    return 0 if all(c == args.check for c in made) else 1
 
 
 def cmd_core(args):
@@ -237,6 +251,11 @@ def main(argv=None):
     p.add_argument("--quiet", action="store_true")
     _common(p)
     p.set_defaults(fn=cmd_verify)
+
+    p = sub.add_parser("commits", help="print the solver commits of our rows in run CSVs (one per line)")
+    p.add_argument("csv", nargs="+")
+    p.add_argument("--check", metavar="COMMIT", help="exit 1 unless every such row was made by COMMIT")
+    p.set_defaults(fn=cmd_commits)
 
     p = sub.add_parser("core", help="the core benchmark beside the authors' code (--reference / --reference-w), "
                        "alternating, one process at a time")

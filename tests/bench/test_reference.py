@@ -110,6 +110,12 @@ class Kinds(unittest.TestCase):
         p = H.bench("verify", csv_path, "--data", self.data, "--solver", H.FAKE_SOLVER, check=False)
         self.assertEqual(p.returncode, 1)
         self.assertIn("ll_expanded 12345 ->", p.stderr)
+        # `bench commits`: the solver commits of our rows, --check for resuming a sweep at one commit
+        p = H.bench("commits", csv_path)
+        made = p.stdout.split()
+        self.assertEqual(len(made), 1)
+        self.assertEqual(H.bench("commits", csv_path, "--check", made[0]).returncode, 0)
+        self.assertEqual(H.bench("commits", csv_path, "--check", "0" * 40, check=False).returncode, 1)
         # reference rows rerun through the reference binary
         out, _ = self._run("--kind", "w-eecbs-ref", "--reference-w", FAKE_REF)
         p = H.bench("verify", os.path.join(out, "results.csv"), "--data", self.data, "--reference-w", FAKE_REF)
