@@ -6,47 +6,49 @@ namespace weecbs {
 
 double AdaptiveR::cost(const Sums& s) const {
   if (s.n == 0) return 0;
-  const double n = s.nodes / s.n, c = s.conflicts / s.n;
-  return n + c * (k_ * n + h_);
+  return (s.nodes + lambda_ * s.conflicts) / s.n;
 }
 
 int AdaptiveR::choose(const Work& w) {
-  const int64_t ct_calls = w.ll_calls - w.root_calls;
-  k_ = w.ct_expanded > 0 && ct_calls > 0 ? static_cast<double>(ct_calls) / static_cast<double>(w.ct_expanded) : 2.0;
-  h_ = w.ct_expanded > 0
-           ? static_cast<double>(w.heuristic_nodes) / static_cast<double>(w.ct_expanded) / (w.mean_dist + 1)
-           : 0.0;
+  pair_ = false;
+  if (w.ct_expanded == 0) return best_;  // the root: no price yet
+  if (root_nodes_ < 0) root_nodes_ = w.ll_nodes;
+  const double resolved = static_cast<double>(std::max<int64_t>(1, w.root_conflicts - w.fewest_conflicts));
+  lambda_ = static_cast<double>(w.ll_nodes - root_nodes_) / resolved;
 
-  if (probe_arm_ >= 0 && probe_.n >= kSamples) {  // judge the neighbour against the concurrent calls
+  if (probe_arm_ >= 0 && probe_.n >= kSamples) {  // judge the neighbour against its paired calls
     if (cur_.n > 0 && cost(probe_) < (1 - kMargin) * cost(cur_)) {
       best_ = probe_arm_;
       ++moves_;
-      cur_ = probe_;
     }
-    probe_ = Sums{};
     probe_arm_ = -1;
   }
-
-  const int64_t call = calls_++;
-  if (call % kExplorePeriod != kExplorePeriod - 1) return best_;
+  if (w.ct_expanded < kWarmup) return best_;
   if (probe_arm_ < 0) {  // a new neighbour: alternate down and up
     const int64_t e = explored_++;
     int arm = (e % 2 == 0) ? best_ - 1 : best_ + 1;
     if (arm < 0) arm = best_ + 1;
     if (arm >= kArms) arm = best_ - 1;
     probe_arm_ = arm;
-    cur_ = Sums{};  // compare with the current arm's calls from now on
+    probe_ = cur_ = Sums{};
   }
-  return probe_arm_;
+  const int64_t phase = calls_++ % kExplorePeriod;
+  if (phase == kExplorePeriod - 1) return probe_arm_;
+  pair_ = phase == kExplorePeriod - 2;  // the current r's call just before a probe is its pair
+  return best_;
 }
 
 void AdaptiveR::observe(int arm, uint64_t expanded, int conflicts, int dist) {
+  Sums* s = nullptr;
+  if (arm == probe_arm_)
+    s = &probe_;
+  else if (arm == best_ && pair_)
+    s = &cur_;
+  if (!s) return;  // a root search, an unpaired call, or one whose probe was judged meanwhile
   const double per = 1.0 / (std::max(dist, 0) + 1.0);
-  Sums& s = arm == probe_arm_ && arm != best_ ? probe_ : cur_;
-  if (&s == &cur_ && arm != best_) return;  // a probe judged while its search ran
-  s.nodes += static_cast<double>(expanded) * per;
-  s.conflicts += static_cast<double>(conflicts) * per;
-  ++s.n;
+  s->nodes += static_cast<double>(expanded) * per;
+  s->conflicts += static_cast<double>(conflicts) * per;
+  ++s->n;
 }
 
 }  // namespace weecbs

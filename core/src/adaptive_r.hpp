@@ -4,20 +4,24 @@
 //
 // The paper's trade-off: a larger r spends more low-level nodes per call to return paths
 // with fewer conflicts, which the high level then resolves with CT expansions, each of which
-// costs low-level calls again. The rule prices a call made with r, in low-level nodes per
-// unit of the agent's start-goal distance d, as
-//     cost(r) = N(r) + C(r) * (K * N(r) + H)
-// N(r), C(r): the call's nodes and the conflicts its path is left with, per (d + 1);
-// K: planning calls per CT expansion so far (after the root; 2 before any expansion);
-// H: heuristic low-level nodes per CT expansion, per (d + 1) of the mean agent.
-// So a conflict costs the K calls (at the same r) and the heuristic work its expansion needs.
+// costs low-level calls again. The rule prices a call made with r, in low-level nodes, as
+//     cost = N + lambda * C
+// N: the call's pops; C: the conflicts its path is left with; lambda: the measured price of a
+// conflict, the low-level nodes (planning and heuristic) the solve has spent since the root
+// per conflict it has net resolved (conflicts of the root minus the fewest of any expanded
+// node). The net count holds the cascade: an expansion that removes one conflict and whose
+// new paths leave others has resolved less than one, so each conflict costs more.
+// Calls are compared per unit of the agent's start-goal distance d (cost / (d + 1)).
 //
-// It walks a ladder of r values: most calls use the current r; every kExplorePeriod-th call
-// tries a neighbour on the ladder (alternating down and up). Calls late in a solve cost more
-// than early ones (more constraints, more paths to conflict with), so a neighbour is compared
-// only with the current r's calls of the same stretch of the solve: once a neighbour has
-// kSamples samples and is cheaper by kMargin than the concurrent calls of the current r, the
-// walk moves there; either way its samples are then discarded.
+// It walks a ladder of r values, starting at the paper's default r = 5. The root's searches
+// all use it (no price is known yet). After kWarmup expansions every kExplorePeriod-th call
+// tries a neighbour on the ladder (the same neighbour for kSamples probes, then the other
+// side). Each probe is paired with the current r's call just before it: late calls cost more
+// than early ones (more constraints, more paths to conflict with), and call costs are
+// heavy-tailed, so a few probes compared with many more current calls would favour the arm
+// with the heavier tail (its few samples rarely hold the tail). After kSamples pairs, if the
+// neighbour is cheaper by kMargin than its paired calls, the walk moves there; either way the
+// samples are discarded and the other neighbour is probed.
 //
 // r only reorders FOCAL, so the w_so bound holds whatever r is picked. No clock and no
 // randomness: the same solve makes the same choices. Fixed-size state, no allocation.
@@ -28,18 +32,21 @@ namespace weecbs {
 
 class AdaptiveR {
  public:
-  static constexpr int kArms = 7;
-  static constexpr double kLadder[kArms] = {1, 2, 4, 8, 16, 32, std::numeric_limits<double>::infinity()};
-  static constexpr int kStartArm = 2;       // r = 4, next to the paper's default r = 5
-  static constexpr int kExplorePeriod = 4;  // every 4th call tries a neighbour
-  static constexpr int kSamples = 4;        // a neighbour's samples before it is judged
+  static constexpr int kArms = 8;
+  static constexpr double kLadder[kArms] = {1, 2, 3, 5, 8, 16, 32, std::numeric_limits<double>::infinity()};
+  static constexpr int kStartArm = 3;       // r = 5, the paper's default
+  static constexpr int kWarmup = 8;         // CT expansions before the first probe
+  static constexpr int kExplorePeriod = 4;  // then every 4th call tries a neighbour
+  static constexpr int kSamples = 8;        // a neighbour's samples before it is judged
   static constexpr double kMargin = 0.1;    // it must be 10% cheaper to be taken
 
-  struct Work {  // the solve so far
-    int64_t ll_calls = 0, ct_expanded = 0, root_calls = 0, heuristic_nodes = 0;
-    double mean_dist = 0;  // mean start-goal distance of the agents
+  struct Work {                    // the solve so far
+    int64_t ct_expanded = 0;       // CT expansions
+    int64_t ll_nodes = 0;          // low-level nodes, planning and heuristic
+    int64_t root_conflicts = 0;    // conflicts of the root (valid once ct_expanded > 0)
+    int64_t fewest_conflicts = 0;  // the fewest conflicts of any expanded node
   };
-  // The arm (index into kLadder) for the next search.
+  // The arm (index into kLadder) for the next planning search.
   int choose(const Work& w);
   // The search run with `arm` found a path: `expanded` pops, `conflicts` left, for an agent
   // whose start-goal distance is `dist`.
@@ -48,7 +55,7 @@ class AdaptiveR {
   static double r_of(int arm) { return kLadder[arm]; }
   int best() const { return best_; }
   int moves() const { return moves_; }
-  double calls_per_expansion() const { return k_; }
+  double conflict_price() const { return lambda_; }
 
  private:
   struct Sums {
@@ -56,13 +63,15 @@ class AdaptiveR {
     int n = 0;
   };
   double cost(const Sums& s) const;
-  Sums cur_;    // the current arm's calls since the last judgement
+  Sums cur_;    // the current arm's calls paired with the probes
   Sums probe_;  // the neighbour's samples
   int probe_arm_ = -1;
   int best_ = kStartArm;
   int moves_ = 0;
   int64_t calls_ = 0, explored_ = 0;
-  double k_ = 2, h_ = 0;
+  bool pair_ = false;        // the search under way is the current r's call paired with the next probe
+  int64_t root_nodes_ = -1;  // ll_nodes when the first expansion's searches began (-1: at the root)
+  double lambda_ = 0;
 };
 
 }  // namespace weecbs

@@ -330,15 +330,13 @@ bool Search::plan(int agent, int node_id, bool soft, PathDelta& out) {
   Policy chosen;  // --r adaptive: this search's r
   int arm = -1;
   if (opt_.policy.r_adaptive) {
-    if (adaptive_work_.mean_dist == 0) {
-      double sum = 0;
-      for (size_t a = 0; a < inst_.starts.size(); ++a) sum += dist_.of(static_cast<int>(a))[inst_.starts[a]];
-      adaptive_work_.mean_dist = inst_.starts.empty() ? 1 : sum / static_cast<double>(inst_.starts.size()) + 1e-9;
+    AdaptiveR::Work& w = adaptive_work_;
+    w.ct_expanded = node_id > 0 ? std::max<int64_t>(1, stats_.hl_expanded) : 0;  // 0: a root search
+    w.ll_nodes = stats_.ll_expanded + stats_.heuristic_ll_expanded;
+    if (node_id > 0) {  // a child of the expanded node nodes_[node_id].parent
+      if (w.root_conflicts == 0) w.root_conflicts = w.fewest_conflicts = nodes_[0].num_conflicts;
+      w.fewest_conflicts = std::min<int64_t>(w.fewest_conflicts, nodes_[nodes_[node_id].parent].num_conflicts);
     }
-    adaptive_work_.ll_calls = stats_.ll_calls;
-    adaptive_work_.root_calls = static_cast<int64_t>(inst_.starts.size());
-    adaptive_work_.ct_expanded = stats_.hl_expanded;
-    adaptive_work_.heuristic_nodes = stats_.heuristic_ll_expanded;
     arm = adaptive_r_.choose(adaptive_work_);
     chosen = opt_.policy;
     chosen.r = AdaptiveR::r_of(arm);

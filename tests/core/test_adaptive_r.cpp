@@ -1,6 +1,7 @@
 // --r adaptive (core/src/adaptive_r.hpp): the flag's parse, the w_so bound and validity on
 // benchmark and brute-forced tiny instances (ECBS and EECBS), determinism, the rule's own
 // choices, and the r of every search in the trace.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
@@ -48,28 +49,54 @@ TEST_CASE("adaptive r: the flag parses, prints back and rejects bad values", "[a
   CHECK_THROWS_AS(parse_solver_flags({"--r"}), UsageError);
 }
 
-TEST_CASE("adaptive r: the rule starts at r = 4, probes ladder neighbours and walks to the cheaper r", "[adaptive]") {
-  // Calls cost 400 nodes and leave 2 conflicts below r = 8 (arm 3), 100 nodes and 1 conflict
-  // at r = 8, 800 nodes and 0 conflicts above it: the walk must climb to r = 8 and stay.
+TEST_CASE("adaptive r: the rule starts at r = 5, holds it at the root, probes neighbours and walks to the cheaper r",
+          "[adaptive]") {
+  // Conflicts cost about 300 nodes each (300 LL nodes per conflict net resolved). Calls cost
+  // 400 nodes and leave 2 conflicts below r = 8 (arm 4), 100 nodes and 1 conflict at r = 8,
+  // 800 nodes and 0 conflicts above it: priced, 1000, 400 and 800. The walk must climb to
+  // r = 8 and stay.
+  REQUIRE(AdaptiveR::r_of(AdaptiveR::kStartArm) == 5);
   AdaptiveR a;
   std::vector<int> picks;
-  for (int call = 0; call < 400; ++call) {
+  const int root = 50;
+  for (int call = 0; call < 400 + root; ++call) {
     AdaptiveR::Work w;
-    w.ll_calls = call, w.root_calls = 50, w.ct_expanded = call / 4, w.mean_dist = 9;
+    const int after = std::max(0, call - root);
+    w.ct_expanded = call < root ? 0 : 1 + after / 2;
+    w.ll_nodes = 20000 + 300 * after;
+    w.root_conflicts = call < root ? 0 : 400;
+    w.fewest_conflicts = 400 - after;
     const int arm = a.choose(w);
     picks.push_back(arm);
     REQUIRE(arm >= 0);
     REQUIRE(arm < AdaptiveR::kArms);
-    a.observe(arm, arm == 3 ? 100 : arm < 3 ? 400 : 800, arm == 3 ? 1 : arm < 3 ? 2 : 0, 9);
+    a.observe(arm, arm == 4 ? 100 : arm < 4 ? 400 : 800, arm == 4 ? 1 : arm < 4 ? 2 : 0, 9);
   }
-  CHECK(picks[0] == AdaptiveR::kStartArm);
-  CHECK(a.best() == 3);
+  for (int i = 0; i < root + 2 * AdaptiveR::kWarmup; ++i) REQUIRE(picks[i] == AdaptiveR::kStartArm);  // no probes yet
+  CHECK(a.best() == 4);
   CHECK(a.moves() == 1);
+  CHECK(a.conflict_price() == Approx(300.0 * 399 / 399));
   int greedy = 0, probes = 0;
-  for (size_t i = 200; i < picks.size(); ++i) (picks[i] == 3 ? greedy : probes)++;
+  for (size_t i = 250; i < picks.size(); ++i) (picks[i] == 4 ? greedy : probes)++;
   CHECK(probes == 200 / AdaptiveR::kExplorePeriod);  // one call in kExplorePeriod probes
   CHECK(greedy == 200 - probes);
-  CHECK(a.calls_per_expansion() == Approx(349.0 / 99));
+}
+
+TEST_CASE("adaptive r: a conflict's price holds the cascade (net conflicts resolved)", "[adaptive]") {
+  // The same calls as above, but the search resolves conflicts slowly (one per 20 expansions'
+  // worth of nodes): conflicts are dear, and the walk climbs to r = 16 (no conflicts).
+  AdaptiveR a;
+  for (int call = 0; call < 600; ++call) {
+    AdaptiveR::Work w;
+    w.ct_expanded = 1 + call / 2;
+    w.ll_nodes = 20000 + 300 * call;
+    w.root_conflicts = 400;
+    w.fewest_conflicts = 400 - call / 20;
+    const int arm = a.choose(w);
+    a.observe(arm, arm == 4 ? 100 : arm < 4 ? 400 : 800, arm == 4 ? 1 : arm < 4 ? 2 : 0, 9);
+  }
+  CHECK(a.conflict_price() > 1000);
+  CHECK(a.best() == 5);
 }
 
 TEST_CASE("adaptive r: the w_so bound and valid solutions, ECBS and EECBS", "[adaptive][bench]") {
@@ -120,7 +147,7 @@ TEST_CASE("adaptive r: cost <= w_so * optimal on brute-forced tiny instances", "
         SolverOptions o = adaptive(hl, w, 4);
         o.node_limit = 100000;
         const Stats st = testing::solve_checked(inst, o);
-        REQUIRE(st.cost <= w * static_cast<double>(opt) + 1e-9);
+        REQUIRE(static_cast<double>(st.cost) <= w * static_cast<double>(opt) + 1e-9);
         if (w == 1.0) REQUIRE(st.cost == opt);
       }
     ++compared;
