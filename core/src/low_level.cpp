@@ -24,7 +24,14 @@ struct OpenAfter {
     return a.h > b.h || (a.h == b.h && a.node > b.node);
   }
 };
-inline size_t slot_of(uint64_t key) { return static_cast<size_t>((key * 0x9e3779b97f4a7c15ULL) >> 32); }
+// Closed-table slot of key (t << 33 | cell << 1 | wait_at_goal): the cell plus a pseudo-random
+// offset per timestep. Successors of one expansion (cell +- 1, +- width at t + 1) fall into
+// one or two cache lines, and the frontier's lines are reused by its neighbours' expansions; a
+// fully mixed hash missed the cache on nearly every lookup on the 256x256 maps.
+inline size_t slot_of(uint64_t key) {
+  const uint32_t cell = static_cast<uint32_t>(key >> 1), t = static_cast<uint32_t>(key >> 33);
+  return static_cast<size_t>(cell + t * 0x9e3779b1u + static_cast<uint32_t>(key & 1));
+}
 
 struct FocalAfter {
   bool operator()(const LowLevelSearch::FocalEntry& a, const LowLevelSearch::FocalEntry& b) const {
@@ -32,6 +39,42 @@ struct FocalAfter {
     return a.k2 > b.k2 || (a.k2 == b.k2 && a.node > b.node);
   }
 };
+
+// FOCAL's heap, with the pop deferred: the popped root stays in place until the next push,
+// which overwrites it and sifts down (the expanded node's best successor, often the next pop,
+// then stops at the root) instead of removing the root and sifting the new entry up from a
+// leaf. The entries popped are the same as with std::pop_heap / push_heap: the order is total.
+template <class E, class After>
+void sift_down(std::vector<E>& h, size_t i, After after) {
+  const size_t n = h.size();
+  const E x = h[i];
+  while (true) {
+    size_t c = 2 * i + 1;
+    if (c >= n) break;
+    if (c + 1 < n && after(h[c], h[c + 1])) ++c;
+    if (!after(x, h[c])) break;
+    h[i] = h[c];
+    i = c;
+  }
+  h[i] = x;
+}
+template <class E, class After>
+void sift_up(std::vector<E>& h, size_t i, After after) {
+  const E x = h[i];
+  while (i > 0) {
+    const size_t p = (i - 1) / 2;
+    if (!after(h[p], x)) break;
+    h[i] = h[p];
+    i = p;
+  }
+  h[i] = x;
+}
+template <class E, class After>
+void pop_root(std::vector<E>& h, After after) {
+  h[0] = h.back();
+  h.pop_back();
+  if (!h.empty()) sift_down(h, 0, after);
+}
 
 // FOCAL keys as two integers so the heap compares two words: k1 is the primary key (a
 // non-negative double, whose bit pattern orders like its value), k2 packs the secondary
@@ -118,7 +161,18 @@ std::string check_policy(const Policy& p) {
   return {};
 }
 
-void LowLevelSearch::reset(const Grid& g) { grid_ = &g; }
+void LowLevelSearch::reset(const Grid& g) {
+  grid_ = &g;
+  // The grid's neighbours as a bit per direction in Grid::finalize's order (up, down, left,
+  // right): one byte per cell stays in cache where the CSR lists (20 bytes per cell) did not.
+  const int w = g.width;
+  step_[0] = -w, step_[1] = w, step_[2] = -1, step_[3] = 1;
+  moves_.assign(static_cast<size_t>(g.cells()), 0);
+  for (int c = 0; c < g.cells(); ++c)
+    for (int k = g.adj_begin[c]; k < g.adj_begin[c + 1]; ++k)
+      for (int d = 0; d < 4; ++d)
+        if (g.adj[k] == c + step_[d]) moves_[c] |= static_cast<uint8_t>(1 << d);
+}
 
 size_t LowLevelSearch::bytes() const {
   size_t b = nodes_.capacity() * sizeof(Node) + open_.capacity() * sizeof(OpenEntry) +
@@ -202,6 +256,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
   nodes_.clear();
   open_.clear();
   focal_.clear();
+  focal_popped_ = false;
   rest_.clear();
   next_stamp();
   // Start at the size the previous search needed: searches of one solve are alike, and
@@ -211,7 +266,6 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
   if (hash_.size() < hash_size_) hash_.resize(hash_size_, Slot{0, -1, 0});
   hash_used_ = 0;
 
-  const Grid& G = *grid_;
   const ConstraintTable& ct = *q.constraints;
   const PathTable* pt = q.others;
   const uint16_t* htab = q.h;
@@ -243,8 +297,14 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
     K.key(n.g, n.h, n.c, n.f, mix(q.seed ^ (static_cast<uint64_t>(ni) << 20)), e);
     e.node = ni;
     e.version = n.version;
-    focal_.push_back(e);
-    std::push_heap(focal_.begin(), focal_.end(), FocalAfter{});
+    if (focal_popped_) {  // the deferred pop: e replaces the expanded node's entry at the root
+      focal_popped_ = false;
+      focal_[0] = e;
+      sift_down(focal_, 0, FocalAfter{});
+    } else {
+      focal_.push_back(e);
+      sift_up(focal_, focal_.size() - 1, FocalAfter{});
+    }
   };
   auto count = [](std::vector<int32_t>& v, int i, int d) {
     if (static_cast<int>(v.size()) <= i) v.resize(static_cast<size_t>(i) * 2 + 16, 0);
@@ -345,16 +405,19 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
     }
     lb = std::max(lb, K.lb(f_best, g_min));
 
+    if (focal_popped_) {  // no successor took the last pop's place
+      focal_popped_ = false;
+      pop_root(focal_, FocalAfter{});
+    }
     int ni;
     while (true) {
       const FocalEntry& e = focal_.front();
       const Node& n = nodes_[e.node];
-      const bool stale = n.version != e.version || !n.in_open || !n.in_focal;
       ni = e.node;
-      std::pop_heap(focal_.begin(), focal_.end(), FocalAfter{});
-      focal_.pop_back();
-      if (!stale) break;
+      if (n.version == e.version && n.in_open && n.in_focal) break;
+      pop_root(focal_, FocalAfter{});  // stale
     }
+    focal_popped_ = true;
     Node& cur = nodes_[ni];
     leave_open(cur);
     cur.in_open = 0;
@@ -390,10 +453,20 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
     const bool at_static = tt > static_ts;
     if (at_static) tt = static_ts;
     const int ng = g + 1;
-    const int a0 = G.adj_begin[cell], a1 = G.adj_begin[cell + 1];
-    for (int k = a0; k <= a1; ++k) {
-      const int next = k < a1 ? G.adj[k] : cell;  // the last successor is the wait
-      if (next == cell && at_static) continue;    // waiting changes nothing past the horizon
+    const unsigned moves = moves_[cell] | (at_static ? 0u : 16u);  // bit 4: the wait, last
+    {  // the successors' closed-table slots and h, loaded while the first successors are checked
+      const size_t mask = hash_size_ - 1;
+      const uint64_t layer = static_cast<uint64_t>(tt) << 33;
+      for (int d = 0; d < 5; ++d) {
+        if (!((moves >> d) & 1)) continue;
+        const int next = d < 4 ? cell + step_[d] : cell;
+        __builtin_prefetch(&hash_[slot_of(layer | (static_cast<uint64_t>(next) << 1)) & mask]);
+        __builtin_prefetch(&htab[next]);
+      }
+    }
+    for (int d = 0; d < 5; ++d) {
+      if (!((moves >> d) & 1)) continue;
+      const int next = d < 4 ? cell + step_[d] : cell;
       if (ct.vertex_blocked(next, tt)) continue;
       if (next != cell && ct.edge_blocked(cell, next, tt)) continue;
       const int nh = std::max<int>(htab[next], lower - ng);

@@ -76,11 +76,14 @@ class LowLevelSearch {
   void grow_hash();
 
   const Grid* grid_ = nullptr;
+  std::vector<uint8_t> moves_;  // per cell: bit d set if cell + step_[d] is a free neighbour
+  int step_[4] = {0, 0, 0, 0};
   std::vector<Node> nodes_;
-  // FOCAL is a lazy binary heap (stale entries are skipped on pop). OPEN depends on the
+  // FOCAL is a lazy binary heap (stale entries are skipped on pop; the pop is deferred). OPEN depends on the
   // policy: with integer f (focal, wf) F_best only rises, so OPEN is a count per f and the
   // OPEN nodes outside FOCAL wait in buckets by f; with real f (wo) both are lazy heaps.
   std::vector<FocalEntry> focal_;
+  bool focal_popped_ = false;  // focal_[0] was popped; the next push overwrites it
   std::vector<OpenEntry> open_;
   std::vector<OpenEntry> rest_;
   std::vector<int32_t> f_count_;
