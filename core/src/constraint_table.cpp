@@ -16,6 +16,7 @@ const char* to_string(ConstraintType t) {
 
 void ConstraintTable::reset(int cells) {
   head_.assign(static_cast<size_t>(cells), -1);
+  any_.assign((static_cast<size_t>(cells) + 63) / 64, 0);
   entries_.clear();
   touched_.clear();
   length_min_ = 0;
@@ -25,7 +26,7 @@ void ConstraintTable::reset(int cells) {
 }
 
 void ConstraintTable::clear() {
-  for (int c : touched_) head_[c] = -1;
+  for (int c : touched_) head_[c] = -1, any_[static_cast<size_t>(c) >> 6] = 0;
   touched_.clear();
   entries_.clear();
   length_min_ = 0;
@@ -36,6 +37,7 @@ void ConstraintTable::clear() {
 
 void ConstraintTable::push(int cell, Entry e) {
   if (head_[cell] < 0) touched_.push_back(cell);
+  any_[static_cast<size_t>(cell) >> 6] |= uint64_t{1} << (cell & 63);
   e.next = head_[cell];
   head_[cell] = static_cast<int32_t>(entries_.size());
   entries_.push_back(e);

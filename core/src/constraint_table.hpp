@@ -2,6 +2,7 @@
 // The constraints on one agent for one low-level call, indexed by cell so that the
 // common case (no constraint at this cell) is one array load. Reused across calls:
 // clear() only resets the cells it touched, so a call costs O(#constraints), not O(map).
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -20,15 +21,15 @@ class ConstraintTable {
   void add_edge(int from, int to, int t);
 
   bool vertex_blocked(int cell, int t) const {
+    if (!has_entries(cell)) return false;
     int e = head_[cell];
-    if (e < 0) return false;
     for (; e >= 0; e = entries_[e].next)
       if (entries_[e].to < 0 && entries_[e].t0 <= t && t <= entries_[e].t1) return true;
     return false;
   }
   bool edge_blocked(int from, int to, int t) const {
+    if (!has_entries(from)) return false;
     int e = head_[from];
-    if (e < 0) return false;
     for (; e >= 0; e = entries_[e].next)
       if (entries_[e].to == to && entries_[e].t0 == t) return true;
     return false;
@@ -48,8 +49,12 @@ class ConstraintTable {
     int32_t next;
   };
   void push(int cell, Entry e);
+  // A bit per cell with entries: 1/32 of head_, so the common "no constraint here" test of
+  // the low level's successors stays in L1 on the large maps.
+  bool has_entries(int cell) const { return (any_[static_cast<size_t>(cell) >> 6] >> (cell & 63)) & 1; }
 
   std::vector<int32_t> head_;
+  std::vector<uint64_t> any_;
   std::vector<Entry> entries_;
   std::vector<int32_t> touched_;
   int length_min_ = 0;

@@ -454,14 +454,17 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
     if (at_static) tt = static_ts;
     const int ng = g + 1;
     const unsigned moves = moves_[cell] | (at_static ? 0u : 16u);  // bit 4: the wait, last
-    {  // the successors' closed-table slots and h, loaded while the first successors are checked
+    {  // the successors' closed-table slots and h (cell - 1 .. cell + 1 share lines), loaded early
       const size_t mask = hash_size_ - 1;
       const uint64_t layer = static_cast<uint64_t>(tt) << 33;
-      for (int d = 0; d < 5; ++d) {
-        if (!((moves >> d) & 1)) continue;
-        const int next = d < 4 ? cell + step_[d] : cell;
-        __builtin_prefetch(&hash_[slot_of(layer | (static_cast<uint64_t>(next) << 1)) & mask]);
-        __builtin_prefetch(&htab[next]);
+      __builtin_prefetch(&hash_[slot_of(layer | (static_cast<uint64_t>(cell) << 1)) & mask]);
+      if (moves & 1) {
+        __builtin_prefetch(&hash_[slot_of(layer | (static_cast<uint64_t>(cell + step_[0]) << 1)) & mask]);
+        __builtin_prefetch(&htab[cell + step_[0]]);
+      }
+      if (moves & 2) {
+        __builtin_prefetch(&hash_[slot_of(layer | (static_cast<uint64_t>(cell + step_[1]) << 1)) & mask]);
+        __builtin_prefetch(&htab[cell + step_[1]]);
       }
     }
     for (int d = 0; d < 5; ++d) {
