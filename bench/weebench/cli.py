@@ -48,7 +48,8 @@ def cmd_run(args):
         out = os.path.join(args.out, sw.name) if args.out and len(args.sweep) > 1 else args.out
         out = out or os.path.join("out", "bench", sw.name)
         csv_path = os.path.join(out, "results.csv")
-        ctx = engine.Context(solver, data, paths.solver_commit(solver), "local", args.retry_errors, **_refs(args))
+        ctx = engine.Context(solver, data, paths.solver_commit(solver), "local", args.retry_errors,
+                             retry_loaded=args.retry_loaded, **_refs(args))
         try:
             n, left = engine.run(sw, csv_path, ctx, args.jobs, label=sw.name, quiet=args.quiet)
         except KeyboardInterrupt:
@@ -98,7 +99,8 @@ def cmd_task(args):
         _check_solver(job["solver"])
     mine = T.chains_of_task(sw, args.task_id, int(job["tasks"]))
     ctx = engine.Context(job["solver"], job["data"], paths.solver_commit(job["solver"]), job.get("engine", "task"),
-                         args.retry_errors, job.get("reference", ""), job.get("reference_w", ""))
+                         args.retry_errors, reference=job.get("reference", ""),
+                         reference_w=job.get("reference_w", ""))
     csv_path = T.task_csv(args.jobdir, args.task_id)
     try:
         n, left = engine.run(engine.subset(sw, mine), csv_path, ctx, 1, label=f"task {args.task_id}", quiet=True)
@@ -168,7 +170,7 @@ def cmd_core(args):
         _check_solver(solver)
         refs = _refs(args)
         ctx = engine.Context(solver, args.data or paths.default_data(), paths.solver_commit(solver), "core",
-                             args.retry_errors, refs["reference"], refs["reference_w"])
+                             args.retry_errors, reference=refs["reference"], reference_w=refs["reference_w"])
         try:
             rows = core.run(ctx, out, args.time_limit, args.quick, args.filter or "",
                             log=(lambda *a: None) if args.quiet else print)
@@ -197,6 +199,8 @@ def main(argv=None):
     p.add_argument("--out", help="output folder (default out/bench/<sweep name>; with several sweeps, the parent "
                    "of one folder per sweep); results.csv inside")
     p.add_argument("--retry-errors", action="store_true", help="also redo runs that ended in an error or crash")
+    p.add_argument("--retry-loaded", type=float, default=0.0, metavar="SHARE",
+                   help="also redo runs over 1 s that got under SHARE of a CPU (e.g. 0.9: the report's flag)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     _common(p)
     p.set_defaults(fn=cmd_run)

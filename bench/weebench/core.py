@@ -65,7 +65,7 @@ def run(ctx, csv_path, limit=60.0, quick=False, filt="", cases=None, log=print):
     """Runs what is missing in csv_path (one process at a time); returns the rows of this list."""
     kinds = ["weecbs"] + [k for k, b in (("eecbs-ref", ctx.reference), ("w-eecbs-ref", ctx.reference_w)) if b]
     todo = runs(limit, quick, filt, kinds, cases)
-    done = finished_rows(csv_path, ctx.retry_errors)
+    done = finished_rows(csv_path, ctx.retry_errors, ctx.retry_loaded)
     rl = csvlog.RunLog(csv_path)
     tmp = os.path.join(os.path.dirname(os.path.abspath(csv_path)), ".tmp")
     try:

@@ -8,7 +8,7 @@ import dataclasses
 import os
 import signal
 
-from . import csvlog, paths, protocol, runner, solvers
+from . import csvlog, paths, protocol, runner, solvers, stats
 from .columns import FAILED_RUN
 from .progress import Progress
 
@@ -22,6 +22,7 @@ class Context:
     retry_errors: bool = False
     reference: str = ""      # eecbs-ref binary (the authors' EECBS, main)
     reference_w: str = ""    # w-eecbs-ref binary (the authors' W-EECBS branch)
+    retry_loaded: float = 0.0  # also redo runs over 1 s that got under this share of a CPU
     _commits: dict = dataclasses.field(default_factory=dict)
 
     def kind_of(self, run):
@@ -43,10 +44,21 @@ class Context:
             self.binary(c.setting.params.get("solver_kind", "weecbs"))
 
 
-def finished_rows(csv_path, retry_errors=False):
+def loaded(row, share):
+    """A run over 1 s that got under `share` of a CPU (it waited for a core: its times are not
+    clean, even on the CPU clock, whose counts grow with the contention for caches and cores)."""
+    if share <= 0 or float(row.get("wall_s") or 0) < 1.0:
+        return False
+    sh = stats.cpu_share(row)
+    return sh is not None and sh < share
+
+
+def finished_rows(csv_path, retry_errors=False, retry_loaded=0.0):
     done = {}
     for row in csvlog.read_rows(csv_path):
         if retry_errors and row.get("status") in FAILED_RUN:
+            continue
+        if loaded(row, retry_loaded):
             continue
         done[row["run_id"]] = row
     return done
@@ -68,7 +80,7 @@ def run(sweep, csv_path, ctx, workers=1, label=None, quiet=False):
     """Runs every pending run of sweep; returns (runs done now, runs still open: 0 when complete)."""
     ctx.check(sweep)
     log = csvlog.RunLog(csv_path)
-    done = finished_rows(csv_path, ctx.retry_errors)
+    done = finished_rows(csv_path, ctx.retry_errors, ctx.retry_loaded)
     tmp = os.path.join(os.path.dirname(os.path.abspath(csv_path)), ".tmp")
     prog = Progress(label or sweep.name) if not quiet else None
     old = signal.signal(signal.SIGTERM, _on_term) if _main_thread() else None

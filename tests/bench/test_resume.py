@@ -118,6 +118,29 @@ class Resume(unittest.TestCase):
         self.assertGreater(float(again[victim["run_id"]]["cpu_s"]), 0)  # the bench's own CPU time (a column) and memory
         self.assertGreater(float(extra["maxrss_mb"]), 0)
 
+    def test_retry_loaded_redoes_the_runs_that_waited_for_a_core(self):
+        subprocess.run(self.cmd(), env=dict(self.env, FAKE_SLEEP="0"), check=True, capture_output=True, timeout=120)
+        with open(self.csv) as f:
+            lines = f.read().splitlines()
+        hdr = lines[0].split(",")
+        wall, cpu, rid = hdr.index("wall_s"), hdr.index("cpu_s"), hdr.index("run_id")
+        victims = set()
+        for i in (3, 7):  # as if these two had got a third of a CPU for 3 s
+            cells = lines[i].split(",")
+            cells[wall], cells[cpu] = "3.0", "1.0"
+            lines[i] = ",".join(cells)
+            victims.add(cells[rid])
+        H.write(self.csv, "\n".join(lines) + "\n")
+        p = subprocess.run(self.cmd(), env=self.env, capture_output=True, text=True, timeout=60)
+        self.assertIn("0 runs done now, complete", p.stdout)  # without the flag they stand
+        p = subprocess.run(self.cmd() + ["--retry-loaded", "0.9"], env=self.env, capture_output=True, text=True,
+                           timeout=60)
+        self.assertIn("2 runs done now, complete", p.stdout, p.stderr)
+        rows = {r["run_id"]: r for r in csvlog.read_rows(self.csv)}
+        self.assertEqual(len(rows), EXPECTED)
+        for v in victims:  # the retried row supersedes the loaded one
+            self.assertNotEqual(rows[v]["wall_s"], "3.0")
+
 
 if __name__ == "__main__":
     unittest.main()
