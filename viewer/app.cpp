@@ -307,8 +307,8 @@ void App::finish_job() {
   }
   drop_snapshot();
   std::unique_ptr<Job> job = std::move(state_.job);
-  auto* load = dynamic_cast<LoadJob*>(job.get());
-  if (load) state_.last_load_s = load->seconds();
+  const bool load = job->kind() == JobKind::Load;
+  if (load) state_.last_load_s = job->seconds();
   std::unique_ptr<Run> run = job->take_run();
   if (load && state_.job_cancelled) {  // stopped by the user: not an error, and nothing to add
     state_.status = "load cancelled";

@@ -17,6 +17,7 @@
 #include "views/open_view.hpp"
 
 #include <imgui.h>
+#include <nlohmann/json_fwd.hpp>
 
 #include <memory>
 #include <optional>
@@ -127,9 +128,9 @@ class App {
   void poll_analysis();
   void draw_analysis(ImVec2 display);
   void handle_analysis_keys(Run& run);
-  void on_job_paused();                              // a breakpoint fired: show the snapshot, keep the job
-  void drop_snapshot();                              // the paused snapshot gives way to the finished run
-  void analysis_state_json(std::string& out) const;  // "analysis" for state_json()
+  void on_job_paused();                           // a breakpoint fired: show the snapshot, keep the job
+  void drop_snapshot();                           // the paused snapshot gives way to the finished run
+  nlohmann::ordered_json analysis_state() const;  // "analysis" for state_json()
 
   platform::Host host_;
   AppState state_;

@@ -4,14 +4,14 @@
 // command-line options that open a panel or start a sweep.
 #include "app.hpp"
 
-#include "json_text.hpp"
 #include "model/exports.hpp"
 #include "model/file_names.hpp"
-#include "model/solve_job.hpp"
 #include "views/probe.hpp"
 #include "views/raster.hpp"
 #include "views/work_view.hpp"
 #include "weecbs/numbers.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -119,9 +119,9 @@ void App::on_job_paused() {
   AnalysisState& A = state_.analysis;
   if (A.paused_handled) return;  // the web polls every frame: one snapshot per pause
   A.paused_handled = true;
-  auto* sj = dynamic_cast<SolveJob*>(state_.job.get());
-  if (!sj) return;
-  std::unique_ptr<Run> snap = sj->snapshot_run();
+  const BreakHit* hit = state_.job ? state_.job->pause_hit() : nullptr;
+  if (!hit) return;
+  std::unique_ptr<Run> snap = state_.job->snapshot_run();
   if (!snap) return;
   Run* shown = nullptr;
   for (size_t i = 0; i < state_.runs.size(); ++i)
@@ -136,8 +136,8 @@ void App::on_job_paused() {
     shown = state_.runs.back().run.get();
   }
   A.snapshot_serial = shown->serial;
-  go_to_hit(*shown, sj->hit());
-  state_.status = "paused: " + sj->hit().why;
+  go_to_hit(*shown, *hit);
+  state_.status = "paused: " + hit->why;
   open_panel(Panel::Breakpoints);
 }
 
@@ -362,7 +362,7 @@ void App::draw_analysis(ImVec2) {
           break;
         }
         case Panel::Breakpoints: {
-          const SolveJob* paused = job_paused() ? dynamic_cast<const SolveJob*>(state_.job.get()) : nullptr;
+          const BreakHit* paused = state_.job ? state_.job->pause_hit() : nullptr;
           const bool can_solve = !state_.job && (run || !state_.form.scen_path.empty());
           const BreakActions a = draw_breakpoint_view(A.breaks, run, paused, can_solve);
           if (a.run_until) run_until();
@@ -379,38 +379,32 @@ void App::draw_analysis(ImVec2) {
   if (!open) A.show = false, state_.relayout = true;
 }
 
-void App::analysis_state_json(std::string& out) const {
+nlohmann::ordered_json App::analysis_state() const {
+  using Json = nlohmann::ordered_json;
   const AnalysisState& A = state_.analysis;
-  JsonObject o;
-  o.raw("show", A.show ? "true" : "false");
-  o.str("tab", panel_name(A.tab));
-  o.raw("paused", job_paused() ? "true" : "false");
-  JsonObject sw;
-  sw.raw("running", A.sweep_job ? "true" : "false");
-  sw.str("title", A.sweep.title);
-  std::string rows = "[";
+  Json o;
+  o["show"] = A.show;
+  o["tab"] = panel_name(A.tab);
+  o["paused"] = job_paused();
+  Json& sw = o["sweep"];
+  sw["running"] = static_cast<bool>(A.sweep_job);
+  sw["title"] = A.sweep.title;
+  Json& rows = sw["rows"] = Json::array();
   const std::vector<SweepRow> rs = A.sweep_job ? A.sweep_job->rows() : A.sweep.rows;
-  for (size_t i = 0; i < rs.size(); ++i) {
-    const SweepRow& r = rs[i];
-    JsonObject x;
-    x.str("label", r.setting.label);
-    x.str("status", r.done ? to_string(r.stats.status) : (r.started ? "running" : "waiting"));
-    x.num("hl_expanded", static_cast<double>(r.stats.hl_expanded));
-    x.num("hl_generated", static_cast<double>(r.stats.hl_generated));
-    x.num("bypasses", static_cast<double>(r.stats.bypasses));
-    x.num("ll_calls", static_cast<double>(r.stats.ll_calls));
-    x.num("ll_expanded", static_cast<double>(r.stats.ll_expanded));
-    x.num("runtime_s", r.stats.runtime_s);
-    x.num("cost", static_cast<double>(r.stats.cost));
-    x.num("lb", static_cast<double>(r.stats.lb));
-    if (i) rows += ',';
-    rows += x.text();
-  }
-  sw.raw("rows", rows + "]");
-  o.raw("sweep", sw.text());
-  o.num("breakpoints", static_cast<double>(A.breaks.list.size()));
-  o.num("hits", static_cast<double>(A.breaks.hits.size()));
-  out = o.text();
+  for (const SweepRow& r : rs)
+    rows.push_back({{"label", r.setting.label},
+                    {"status", r.done ? to_string(r.stats.status) : (r.started ? "running" : "waiting")},
+                    {"hl_expanded", r.stats.hl_expanded},
+                    {"hl_generated", r.stats.hl_generated},
+                    {"bypasses", r.stats.bypasses},
+                    {"ll_calls", r.stats.ll_calls},
+                    {"ll_expanded", r.stats.ll_expanded},
+                    {"runtime_s", r.stats.runtime_s},
+                    {"cost", r.stats.cost},
+                    {"lb", r.stats.lb}});
+  o["breakpoints"] = A.breaks.list.size();
+  o["hits"] = A.breaks.hits.size();
+  return o;
 }
 
 }  // namespace weecbs::viewer

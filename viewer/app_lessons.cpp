@@ -2,13 +2,13 @@
 
 #include "app.hpp"
 #include "app_link.hpp"
-#include "json_text.hpp"
 #include "model/replay.hpp"
 #include "options.hpp"
 #include "views/lessons_view.hpp"
 #include "weecbs/numbers.hpp"
 
 #include <imgui.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -368,47 +368,40 @@ bool lesson_command(App& app, const std::string& arg) {
   return false;
 }
 
-std::string lessons_state_json(const App& app) {
+nlohmann::ordered_json lessons_state(const App& app) {
+  using Json = nlohmann::ordered_json;
   const LessonUi& L = app.state().lessons;
-  JsonObject o;
-  o.raw("show", L.show ? "true" : "false");
-  o.num("count", static_cast<double>(L.lessons.size()));
+  Json o;
+  o["show"] = L.show;
+  o["count"] = L.lessons.size();
   const Lesson* l = L.current();
   const LessonStep* s = L.current_step();
   if (l && s) {
-    o.str("id", l->id);
-    o.str("title", l->title);
-    o.num("step", L.step + 1);
-    o.num("steps", static_cast<double>(l->steps.size()));
-    o.str("step_title", s->title);
-    o.raw("pending", L.pending ? "true" : "false");
-    o.str("error", L.step_error);
+    o["id"] = l->id;
+    o["title"] = l->title;
+    o["step"] = L.step + 1;
+    o["steps"] = l->steps.size();
+    o["step_title"] = s->title;
+    o["pending"] = L.pending;
+    o["error"] = L.step_error;
     if (s->question.kind != QuestionKind::None) {
       static const char* const kinds[] = {"none", "choice", "agent", "cell", "node"};
-      JsonObject q;
-      q.str("kind", kinds[static_cast<int>(s->question.kind)]);  // NOLINT
-      q.num("attempts", L.attempts);
-      q.raw("correct", L.attempts > 0 && L.correct ? "true" : "false");
-      q.raw("answered", L.progress.is_answered(*l, L.step) ? "true" : "false");
-      q.str("last", L.attempt_text);
-      o.raw("question", q.text());
+      Json& q = o["question"];
+      q["kind"] = kinds[static_cast<int>(s->question.kind)];  // NOLINT
+      q["attempts"] = L.attempts;
+      q["correct"] = L.attempts > 0 && L.correct;
+      q["answered"] = L.progress.is_answered(*l, L.step);
+      q["last"] = L.attempt_text;
     } else {
-      o.raw("question", "null");
+      o["question"] = nullptr;
     }
   } else {
-    o.raw("id", "null");
+    o["id"] = nullptr;
   }
-  JsonObject p;
-  for (const auto& [id, marks] : L.progress.steps) p.str(id, marks);
-  o.raw("progress", p.text());
-  std::string errors = "[";
-  for (size_t i = 0; i < L.errors.size(); ++i) {
-    if (i) errors += ',';
-    errors += json_quote(L.errors[i]);
-  }
-  errors += ']';
-  o.raw("load_errors", errors);
-  return o.text();
+  Json& p = o["progress"] = Json::object();
+  for (const auto& [id, marks] : L.progress.steps) p[id] = marks;
+  o["load_errors"] = L.errors;
+  return o;
 }
 
 // App's part of the course: what a step may change in the app's state.

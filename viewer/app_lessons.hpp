@@ -7,6 +7,7 @@
 
 #include "platform/host.hpp"
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 namespace weecbs::viewer {
@@ -34,6 +35,6 @@ std::string lesson_link_of(const App& app);  // "" when no step is open
 // The page's "lesson ..." commands: "next", "back", "answer N", "open ID N", "course".
 bool lesson_command(App& app, const std::string& arg);
 // "lesson" for state_json(): null, or {id, title, step (1-based), steps, pending, question{...}, error, progress}.
-std::string lessons_state_json(const App& app);
+nlohmann::ordered_json lessons_state(const App& app);
 
 }  // namespace weecbs::viewer

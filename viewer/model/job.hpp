@@ -13,6 +13,10 @@
 
 namespace weecbs::viewer {
 
+struct BreakHit;
+
+enum class JobKind { Solve, Load };
+
 struct JobProgress {
   double elapsed = 0;    // seconds
   Stats stats;           // the solver's counters so far (solves)
@@ -32,10 +36,15 @@ class Job {
   // After step() returned false: the run, or null with error() saying why.
   virtual std::unique_ptr<Run> take_run() = 0;
   virtual std::string error() const = 0;
+  virtual JobKind kind() const = 0;
+  // A trace load's reading time in seconds once finished (the status line), 0 for solves.
+  virtual double seconds() const { return 0; }
   // A job stopped at a breakpoint (only solves have them): it waits, not finished, until
-  // resume(); pause_reason() says which breakpoint fired.
+  // resume(); pause_hit() says which breakpoint fired (null when not paused) and
+  // snapshot_run() copies the model so far (null when the job has none).
   virtual bool paused() const { return false; }
-  virtual std::string pause_reason() const { return {}; }
+  virtual const BreakHit* pause_hit() const { return nullptr; }
+  virtual std::unique_ptr<Run> snapshot_run() const { return nullptr; }
   virtual void resume() {}
 };
 

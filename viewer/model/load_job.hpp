@@ -21,7 +21,8 @@ class LoadJob : public Job {
   std::string title() const override { return "loading " + path_; }
   std::unique_ptr<Run> take_run() override;
   std::string error() const override { return error_; }
-  double seconds() const { return seconds_; }
+  JobKind kind() const override { return JobKind::Load; }
+  double seconds() const override { return seconds_; }
 
  private:
   std::string path_;

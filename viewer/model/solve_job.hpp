@@ -46,11 +46,12 @@ class SolveJob : public Job {
   // Run until a breakpoint: step() returns false at the end of the solver step where one
   // fired, with the job paused (not finished); a step with several hits pauses once per hit. While paused (no step() running) the UI may
   // copy the model; resume() lets the next step() go on.
+  JobKind kind() const override { return JobKind::Solve; }
   bool paused() const override { return paused_; }
-  std::string pause_reason() const override { return hit_.why; }
+  const BreakHit* pause_hit() const override { return paused_ ? &hit_ : nullptr; }
   const BreakHit& hit() const { return hit_; }
   void resume() override { paused_ = false; }
-  std::unique_ptr<Run> snapshot_run() const;  // a copy of the model so far, as a run
+  std::unique_ptr<Run> snapshot_run() const override;  // a copy of the model so far, as a run
   const std::string& label() const { return req_.label; }
 
  private:

@@ -2,8 +2,9 @@
 
 #include "worker.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
-#include <cstdio>
 #include <vector>
 
 namespace weecbs::platform {
@@ -42,18 +43,22 @@ void record_frame(double ms) {
 std::string frame_stats_json(bool reset) {
   Frames& f = frames();
   const WorkerStats w = worker_stats();
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "{\"frames\":%lld,\"mean_ms\":%.3f,\"p50_ms\":%.3f,\"p95_ms\":%.3f,\"p99_ms\":%.3f,\"max_ms\":%.3f,"
-                "\"over_50ms\":%lld,\"over_100ms\":%lld,\"steps\":%lld,\"max_step_ms\":%.3f,\"max_pump_ms\":%.3f}",
-                f.count, f.count ? f.sum / static_cast<double>(f.count) : 0.0, quantile(f.ms, 0.5),
-                quantile(f.ms, 0.95), quantile(f.ms, 0.99), f.max, f.over50, f.over100, w.steps, w.max_step_ms,
-                w.max_pump_ms);
+  const nlohmann::ordered_json j = {{"frames", f.count},
+                                    {"mean_ms", f.count ? f.sum / static_cast<double>(f.count) : 0.0},
+                                    {"p50_ms", quantile(f.ms, 0.5)},
+                                    {"p95_ms", quantile(f.ms, 0.95)},
+                                    {"p99_ms", quantile(f.ms, 0.99)},
+                                    {"max_ms", f.max},
+                                    {"over_50ms", f.over50},
+                                    {"over_100ms", f.over100},
+                                    {"steps", w.steps},
+                                    {"max_step_ms", w.max_step_ms},
+                                    {"max_pump_ms", w.max_pump_ms}};
   if (reset) {
     f = Frames{};
     reset_worker_stats();
   }
-  return buf;
+  return j.dump();
 }
 
 }  // namespace weecbs::platform

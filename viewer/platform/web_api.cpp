@@ -13,8 +13,7 @@
 #include <emscripten.h>
 #include <emscripten/heap.h>
 #include <imgui.h>
-
-#include <cstdio>
+#include <nlohmann/json.hpp>
 #endif
 
 namespace weecbs::platform {
@@ -80,14 +79,12 @@ EMSCRIPTEN_KEEPALIVE const char* weecbs_build_info() {
     const auto* s = reinterpret_cast<const char*>(glGetString(e));
     return std::string(s ? s : "");
   };
-  char buf[512];
-  std::snprintf(
-      buf, sizeof buf,
-      "{\"imdrawidx_bytes\":%d,\"gl_version\":\"%s\",\"glsl_version\":\"%s\",\"heap_mb\":%.1f,\"heap_max_mb\":%.1f}",
-      static_cast<int>(sizeof(ImDrawIdx)), str(GL_VERSION).c_str(), str(GL_SHADING_LANGUAGE_VERSION).c_str(),
-      static_cast<double>(emscripten_get_heap_size()) / 1048576.0,
-      static_cast<double>(emscripten_get_heap_max()) / 1048576.0);
-  json = buf;
+  json = nlohmann::ordered_json{{"imdrawidx_bytes", sizeof(ImDrawIdx)},
+                                {"gl_version", str(GL_VERSION)},
+                                {"glsl_version", str(GL_SHADING_LANGUAGE_VERSION)},
+                                {"heap_mb", static_cast<double>(emscripten_get_heap_size()) / 1048576.0},
+                                {"heap_max_mb", static_cast<double>(emscripten_get_heap_max()) / 1048576.0}}
+             .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   return json.c_str();
 }
 

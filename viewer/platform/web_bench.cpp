@@ -8,8 +8,9 @@
 
 #include <emscripten.h>
 
+#include <nlohmann/json.hpp>
+
 #include <chrono>
-#include <cstdio>
 #include <exception>
 #include <string>
 
@@ -29,23 +30,19 @@ EMSCRIPTEN_KEEPALIVE const char* weecbs_bench_solve(const char* map, const char*
     solver.solve();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const Stats& s = solver.stats();
-    char buf[512];
-    std::snprintf(
-        buf, sizeof buf,
-        "{\"status\":\"%s\",\"cost\":%lld,\"lb\":%lld,\"runtime_s\":%.6f,\"preprocess_s\":%.6f,\"wall_s\":%.6f,"
-        "\"hl_expanded\":%lld,\"hl_generated\":%lld,\"ll_calls\":%lld,\"ll_expanded\":%lld}",
-        to_string(s.status), static_cast<long long>(s.cost), static_cast<long long>(s.lb), s.runtime_s, s.preprocess_s,
-        wall, static_cast<long long>(s.hl_expanded), static_cast<long long>(s.hl_generated),
-        static_cast<long long>(s.ll_calls), static_cast<long long>(s.ll_expanded));
-    out = buf;
+    out = nlohmann::ordered_json{{"status", to_string(s.status)},
+                                 {"cost", s.cost},
+                                 {"lb", s.lb},
+                                 {"runtime_s", s.runtime_s},
+                                 {"preprocess_s", s.preprocess_s},
+                                 {"wall_s", wall},
+                                 {"hl_expanded", s.hl_expanded},
+                                 {"hl_generated", s.hl_generated},
+                                 {"ll_calls", s.ll_calls},
+                                 {"ll_expanded", s.ll_expanded}}
+              .dump();
   } catch (const std::exception& e) {
-    std::string msg = e.what();
-    std::string esc;
-    for (char c : msg) {
-      if (c == '"' || c == '\\') esc += '\\';
-      if (static_cast<unsigned char>(c) >= 0x20) esc += c;
-    }
-    out = "{\"error\":\"" + esc + "\"}";
+    out = nlohmann::json{{"error", e.what()}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   }
   return out.c_str();
 }

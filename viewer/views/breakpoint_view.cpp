@@ -1,7 +1,6 @@
 #include "views/breakpoint_view.hpp"
 
 #include "model/describe.hpp"
-#include "model/solve_job.hpp"
 #include "views/probe.hpp"
 #include "views/widgets.hpp"
 
@@ -77,7 +76,7 @@ void edit_draft(Breakpoint& b, int agents) {
 
 }  // namespace
 
-BreakActions draw_breakpoint_view(BreakUi& ui, Run* run, const SolveJob* paused, bool can_solve) {
+BreakActions draw_breakpoint_view(BreakUi& ui, Run* run, const BreakHit* paused, bool can_solve) {
   BreakActions a;
   const int agents = run && run->data ? run->data->agents() : 1;
   edit_draft(ui.draft, agents);
@@ -130,7 +129,7 @@ BreakActions draw_breakpoint_view(BreakUi& ui, Run* run, const SolveJob* paused,
 
   section("solve until a breakpoint");
   if (paused) {
-    ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "paused: %s", paused->hit().why.c_str());
+    ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "paused: %s", paused->why.c_str());
     if (ImGui::Button("Continue")) a.resume = true;
     probe("break_continue");
     ImGui::SameLine();

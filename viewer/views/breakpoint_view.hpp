@@ -12,8 +12,6 @@
 
 namespace weecbs::viewer {
 
-class SolveJob;
-
 struct BreakUi {
   std::vector<Breakpoint> list;
   Breakpoint draft;
@@ -36,6 +34,6 @@ const std::vector<BreakHit>& break_hits(BreakUi& ui, const Run& run);
 // Moves the run's cursor to the next (dir > 0) or previous hit; false if none.
 bool step_break(BreakUi& ui, Run& run, int dir);
 
-BreakActions draw_breakpoint_view(BreakUi& ui, Run* run, const SolveJob* paused, bool can_solve);
+BreakActions draw_breakpoint_view(BreakUi& ui, Run* run, const BreakHit* paused, bool can_solve);
 
 }  // namespace weecbs::viewer

@@ -1,5 +1,6 @@
 #include "views/open_view.hpp"
 
+#include "model/breakpoints.hpp"
 #include "model/file_names.hpp"
 #include "model/job.hpp"
 #include "views/probe.hpp"
@@ -86,8 +87,8 @@ OpenActions draw_open_view(SolveForm& form, const std::vector<BundledInstance>& 
     const float frac =
         static_cast<float>(p.fraction >= 0 ? p.fraction : std::fmod(p.elapsed, 2.0) / 2.0);  // else a sweep
     ImGui::ProgressBar(frac, ImVec2(-1, 4), "");
-    if (job->paused()) {
-      ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "paused at a breakpoint: %s", job->pause_reason().c_str());
+    if (const BreakHit* hit = job->pause_hit()) {
+      ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "paused at a breakpoint: %s", hit->why.c_str());
       if (ImGui::Button("Continue")) a.resume = true;
       ImGui::SameLine();
     }
