@@ -56,21 +56,14 @@ std::string encode(const std::string& s) {
   return out;
 }
 
-bool to_int(const std::string& s, int& out) {
-  if (s.empty() || s.size() > 10) return false;
-  char* end = nullptr;
-  const long v = std::strtol(s.c_str(), &end, 10);
-  if (end != s.c_str() + s.size() || v < 0 || v > 2000000000L) return false;
-  out = static_cast<int>(v);
-  return true;
+// Links and page commands: a count, id or time >= 0, parsed by numbers.hpp.
+bool non_negative_int(const std::string& s, int& out) {
+  int v = 0;
+  if (!parse_integer(s, v) || v < 0 || v > 2000000000) return false;
+  return out = v, true;
 }
 
-bool to_double(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  out = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && std::isfinite(out) && out >= 0;
-}
+bool non_negative_number(const std::string& s, double& out) { return parse_number(s, out) && out >= 0; }
 
 // The run's flags in one canonical spelling, so links and runs compare as text.
 std::string canonical_flags(const SolverOptions& o) { return flags_text(o); }
@@ -110,14 +103,15 @@ bool parse_share_link(const std::string& text, ShareLink& out, std::string& erro
     if (key == "instance") {
       out.instance = value;
     } else if (key == "k") {
-      if (!to_int(value, out.k) || out.k < 1)
+      if (!non_negative_int(value, out.k) || out.k < 1)
         return error = "link: k must be a positive integer, not '" + value + "'", false;
     } else if (key == "flags") {
       out.flags = value;
     } else if (key == "node") {
-      if (!to_int(value, out.node)) return error = "link: node must be a CT node id, not '" + value + "'", false;
+      if (!non_negative_int(value, out.node))
+        return error = "link: node must be a CT node id, not '" + value + "'", false;
     } else if (key == "t") {
-      if (!to_double(value, out.t)) return error = "link: t must be a time >= 0, not '" + value + "'", false;
+      if (!non_negative_number(value, out.t)) return error = "link: t must be a time >= 0, not '" + value + "'", false;
     }  // other keys: ignored (forward compatible)
   }
   if (out.instance.empty())
@@ -239,7 +233,7 @@ bool app_command(App& app, const std::string& command) {
   if (verb == "lesson") return lesson_command(app, arg);  // next | back | answer N | open ID N | course
   if (verb == "agents") {
     int k = 0;
-    if (!to_int(arg, k) || k < 1 || app.state().form.rows < 1) return false;
+    if (!non_negative_int(arg, k) || k < 1 || app.state().form.rows < 1) return false;
     app.form().agents = std::min(k, app.state().form.rows);
     return true;
   }
@@ -264,13 +258,13 @@ bool app_command(App& app, const std::string& command) {
   Run* r = app.active_run();
   if (verb == "select") {
     int id = -1;
-    if (!r || !to_int(arg, id) || !r->valid_node(id)) return false;
+    if (!r || !non_negative_int(arg, id) || !r->valid_node(id)) return false;
     select_node(*r, id);
     return true;
   }
   if (verb == "time") {
     double t = 0;
-    if (!r || !to_double(arg, t)) return false;
+    if (!r || !non_negative_number(arg, t)) return false;
     r->cursor.t = std::clamp(t, 0.0, static_cast<double>(r->node_detail().makespan));
     return true;
   }

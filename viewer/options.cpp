@@ -5,23 +5,7 @@
 #include "model/sweep.hpp"
 #include "weecbs/numbers.hpp"
 
-#include <limits>
-
 namespace weecbs::viewer {
-namespace {
-
-template <class T>
-bool parse_int(const std::string& s, T& out) {  // weecbs/numbers.hpp, narrowed to T
-  long long x = 0;
-  if (!parse_integer(s, x) || x < static_cast<long long>(std::numeric_limits<T>::min()) ||
-      x > static_cast<long long>(std::numeric_limits<T>::max()))
-    return false;
-  return out = static_cast<T>(x), true;
-}
-
-bool parse_double(const std::string& s, double& out) { return parse_number(s, out); }
-
-}  // namespace
 
 std::string usage() {
   return "usage: weecbs-viewer [FILE] [--map M --scen S --agents K solver flags...] [--select-node N] [--time T]\n"
@@ -79,7 +63,7 @@ ParseResult parse_options(const std::vector<std::string>& args) {
     } else if (flag == "--lesson-step") {
       auto v = value();
       int n = 0;
-      if (!v || !parse_int(*v, n) || n < 1) return fail("--lesson-step needs a step number >= 1");
+      if (!v || !parse_integer(*v, n) || n < 1) return fail("--lesson-step needs a step number >= 1");
       r.options.lesson_step = n;
     } else if (flag == "--list-lessons") {
       r.options.list_lessons = true;
@@ -92,17 +76,17 @@ ParseResult parse_options(const std::vector<std::string>& args) {
     } else if (flag == "--frames") {
       auto v = value();
       int n = 0;
-      if (!v || !parse_int(*v, n) || n < 1) return fail("--frames needs a positive integer");
+      if (!v || !parse_integer(*v, n) || n < 1) return fail("--frames needs a positive integer");
       r.options.frames = n;
     } else if (flag == "--select-node") {
       auto v = value();
       long long n = 0;
-      if (!v || !parse_int(*v, n) || n < 0) return fail("--select-node needs a node id >= 0");
+      if (!v || !parse_integer(*v, n) || n < 0) return fail("--select-node needs a node id >= 0");
       r.options.select_node = n;
     } else if (flag == "--time") {
       auto v = value();
       double t = 0;
-      if (!v || !parse_double(*v, t) || t < 0) return fail("--time needs a number >= 0");
+      if (!v || !parse_number(*v, t) || t < 0) return fail("--time needs a number >= 0");
       r.options.time = t;
     } else if (flag == "--panel") {
       auto v = value();
@@ -136,12 +120,12 @@ ParseResult parse_options(const std::vector<std::string>& args) {
     } else if (flag == "--select-search") {
       auto v = value();
       int n = 0;
-      if (!v || !parse_int(*v, n) || n < 0) return fail("--select-search needs a search id >= 0");
+      if (!v || !parse_integer(*v, n) || n < 0) return fail("--select-search needs a search id >= 0");
       r.options.select_search = n;
     } else if (flag == "--pop") {
       auto v = value();
       long long n = 0;
-      if (!v || !parse_int(*v, n) || n < 0) return fail("--pop needs a pop index >= 0");
+      if (!v || !parse_integer(*v, n) || n < 0) return fail("--pop needs a pop index >= 0");
       r.options.pop = n;
     } else if (const SolverFlag* sf = find_solver_flag(flag)) {
       r.options.solver_flags.push_back(flag);

@@ -1,12 +1,12 @@
 #include "weecbs/instance.hpp"
 
-#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <unordered_map>
 
 #include "text_lines.hpp"
 #include "weecbs/error.hpp"
+#include "weecbs/numbers.hpp"
 
 namespace weecbs {
 namespace {
@@ -25,10 +25,9 @@ std::vector<std::string> split_tabs(const std::string& line, std::vector<int>& c
   return out;
 }
 
-int parse_int(const std::string& s, const std::string& file, int line, int col, const char* what) {
+int scen_int(const std::string& s, const std::string& file, int line, int col, const char* what) {
   int v = 0;
-  auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size())
+  if (!parse_integer(s, v))
     throw InputError(file, line, col, std::string(what) + " must be an integer, got '" + TextLines::shorten(s) + "'");
   return v;
 }
@@ -84,18 +83,18 @@ std::vector<ScenRow> parse_scen(std::istream& in, const std::string& file, const
     int ln = lines.number();
     if (f.size() != 9)
       throw InputError(file, ln, 1, "expected 9 tab-separated fields, got " + std::to_string(f.size()));
-    int w = parse_int(f[2], file, ln, cols[2], "map width");
-    int h = parse_int(f[3], file, ln, cols[3], "map height");
+    int w = scen_int(f[2], file, ln, cols[2], "map width");
+    int h = scen_int(f[3], file, ln, cols[3], "map height");
     if (w != grid.width || h != grid.height)
       throw InputError(file, ln, cols[2],
                        "scen says the map is " + std::to_string(w) + "x" + std::to_string(h) +
                            " (width x height) but " + grid.name + " is " + std::to_string(grid.width) + "x" +
                            std::to_string(grid.height));
     ScenRow r;
-    r.start_col = parse_int(f[4], file, ln, cols[4], "start x");
-    r.start_row = parse_int(f[5], file, ln, cols[5], "start y");
-    r.goal_col = parse_int(f[6], file, ln, cols[6], "goal x");
-    r.goal_row = parse_int(f[7], file, ln, cols[7], "goal y");
+    r.start_col = scen_int(f[4], file, ln, cols[4], "start x");
+    r.start_row = scen_int(f[5], file, ln, cols[5], "start y");
+    r.goal_col = scen_int(f[6], file, ln, cols[6], "goal x");
+    r.goal_row = scen_int(f[7], file, ln, cols[7], "goal y");
     r.line = ln;
     rows.push_back(r);
   }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 namespace weecbs {
 
@@ -25,6 +26,12 @@ bool parse_integer(std::string_view s, long long& out) {
   auto r = std::from_chars(s.data(), s.data() + s.size(), x);
   if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) return false;
   return out = x, true;
+}
+
+bool parse_integer(std::string_view s, int& out) {
+  long long x = 0;
+  if (!parse_integer(s, x) || x < std::numeric_limits<int>::min() || x > std::numeric_limits<int>::max()) return false;
+  return out = static_cast<int>(x), true;
 }
 
 std::string num_text(double v) {

@@ -4,6 +4,7 @@
 
 #include "weecbs/conflict.hpp"
 #include "weecbs/node_status.hpp"
+#include "weecbs/numbers.hpp"
 #include "weecbs/stats.hpp"
 
 #include <nlohmann/json.hpp>
@@ -571,8 +572,9 @@ bool parse_link_target(const std::string& target, std::string& lesson, int& step
   lesson.clear();
   step = -1;
   auto to_step = [&](const std::string& s) {
-    if (s.empty() || s.size() > 3 || s.find_first_not_of("0123456789") != std::string::npos) return false;
-    step = std::atoi(s.c_str()) - 1;  // 1-based in the text
+    int n = 0;
+    if (s.size() > 3 || s.find_first_not_of("0123456789") != std::string::npos || !parse_integer(s, n)) return false;
+    step = n - 1;  // 1-based in the text
     return step >= 0;
   };
   if (target.rfind("step:", 0) == 0) return to_step(target.substr(5));

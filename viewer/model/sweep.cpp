@@ -31,10 +31,8 @@ bool parse_number_list(const std::string& text, bool allow_inf, std::vector<doub
         if (!allow_inf) return error = "'inf' is not allowed here", false;
         out.push_back(std::numeric_limits<double>::infinity());
       } else {
-        char* end = nullptr;
-        const double v = std::strtod(item.c_str(), &end);
-        if (end != item.c_str() + item.size() || !std::isfinite(v))
-          return error = "'" + item + "' is not a number", false;
+        double v = 0;
+        if (!parse_number(item, v)) return error = "'" + item + "' is not a number", false;
         out.push_back(v);
       }
     }

@@ -10,6 +10,7 @@ namespace weecbs {
 // and the text is inf, infinity or Inf).
 bool parse_number(std::string_view s, double& out, bool allow_inf = false);
 bool parse_integer(std::string_view s, long long& out);
+bool parse_integer(std::string_view s, int& out);  // the same, and within int's range
 
 // Shortest %g text of v ("inf" for infinity, "1.5", "10000").
 std::string num_text(double v);
