@@ -50,23 +50,53 @@ def _line_label(setting, axes):
     return setting + (f" [{axes.replace(';', ', ')}]" if axes else "")
 
 
-def _finish_map_grid(plt, fig, axs, nmaps, nr, nc, path, title):
-    """The per-map grids' common end: blank spare axes, one legend (the fullest subplot's),
-    the title, layout and the PNG."""
+def _map_grid(plt, nmaps, width=4):
+    """The per-map grids' common start: up to 4 subplots a row, one per map."""
+    nr, nc = _grid(nmaps)
+    fig, axs = plt.subplots(nr, nc, figsize=(width * nc, 3.2 * nr), squeeze=False)
+    return nr, nc, fig, axs
+
+
+def _finish_map_grid(plt, fig, axs, nmaps, nr, nc, path, title, colorbar=None):
+    """The per-map grids' common end: blank spare axes, one legend (the fullest subplot's) or
+    the colorbar (image, label) shared by all maps, the title, layout and the PNG."""
     for ax in list(axs.flat)[nmaps:]:
         ax.axis("off")
-    handles, labels = [], []
-    for ax in axs.flat:
-        h, l = ax.get_legend_handles_labels()
-        if len(l) > len(labels):
-            handles, labels = h, l
-    if labels:
-        fig.legend(handles, labels, loc="lower center", ncol=_ncol(labels, nc), fontsize=7)
-    fig.suptitle(title, fontsize=10)
-    fig.tight_layout(rect=(0, _legend_room(labels, nc, nr), 1, 0.96))
+    if colorbar is not None:
+        image, label = colorbar
+        fig.colorbar(image, ax=axs.ravel().tolist(), shrink=0.8, label=label)
+        fig.suptitle(title, fontsize=10)
+    else:
+        handles, labels = [], []
+        for ax in axs.flat:
+            h, l = ax.get_legend_handles_labels()
+            if len(l) > len(labels):
+                handles, labels = h, l
+        if labels:
+            fig.legend(handles, labels, loc="lower center", ncol=_ncol(labels, nc), fontsize=7)
+        fig.suptitle(title, fontsize=10)
+        fig.tight_layout(rect=(0, _legend_room(labels, nc, nr), 1, 0.96))
     _save(fig, path)
     plt.close(fig)
     return True
+
+
+def _line_key(r):
+    """A line of the per-map plots: setting, its other axes' values, target conflicts on/off."""
+    return (r["setting"], G.other_axes(r["axes"]), G.target_of(r))
+
+
+def _plot_line(ax, xs, ys, key, colors):
+    s, ax_key, tgt = key
+    ax.plot(xs, ys, marker="o", ms=3, ls="-" if tgt else "--", color=colors[key],
+            label=_line_label(s, ax_key) + (" target" if tgt else ""))
+
+
+def _agents_axes(ax, m, ylabel):
+    ax.set_title(m, fontsize=9)
+    ax.set_xlabel("agents", fontsize=8)
+    ax.set_ylabel(ylabel, fontsize=8)
+    ax.tick_params(labelsize=7)
 
 
 def speedup_vs_agents(rows, path, title):
@@ -77,29 +107,22 @@ def speedup_vs_agents(rows, path, title):
     if not maps:
         return False
     idx = {(r["setting"], St.instance(r)): r for r in rows}
-    nr, nc = _grid(len(maps))
-    fig, axs = plt.subplots(nr, nc, figsize=(4 * nc, 3.2 * nr), squeeze=False)
+    nr, nc, fig, axs = _map_grid(plt, len(maps))
     pts = defaultdict(lambda: defaultdict(lambda: defaultdict(list)))
     for r in rows:
         if r["is_baseline"] == "1" or not r["baseline"]:
             continue
         b = idx.get((r["baseline"], St.instance(r)))
         if St.is_solved(r) and St.is_solved(b):
-            key = (r["setting"], G.other_axes(r["axes"]), G.target_of(r))
-            pts[G.map_name(r)][key][int(r["agents"])].append(St.runtime(b) / St.runtime(r))
+            pts[G.map_name(r)][_line_key(r)][int(r["agents"])].append(St.runtime(b) / St.runtime(r))
     colors = _colors([k for m in pts.values() for k in m])
     for ax, m in zip(axs.flat, maps):
         for key, series in sorted(pts[m].items()):
-            s, ax_key, tgt = key
             xs = sorted(series)
-            ax.plot(xs, [St.median(series[x]) for x in xs], marker="o", ms=3, ls="-" if tgt else "--",
-                    color=colors[key], label=_line_label(s, ax_key) + (" target" if tgt else ""))
+            _plot_line(ax, xs, [St.median(series[x]) for x in xs], key, colors)
         ax.axhline(1, color="gray", lw=0.8, ls="--")
         ax.set_yscale("log")
-        ax.set_title(m, fontsize=9)
-        ax.set_xlabel("agents", fontsize=8)
-        ax.set_ylabel("speedup", fontsize=8)
-        ax.tick_params(labelsize=7)
+        _agents_axes(ax, m, "speedup")
     return _finish_map_grid(plt, fig, axs, len(maps), nr, nc, path,
                             title + " (median over scens; solid: target conflicts counted, dashed: not)")
 
@@ -111,24 +134,19 @@ def success_vs_agents(rows, path, title):
     maps = G.maps_in_order(rows)
     if not maps:
         return False
-    nr, nc = _grid(len(maps))
-    fig, axs = plt.subplots(nr, nc, figsize=(4 * nc, 3.2 * nr), squeeze=False)
-    colors = _colors({(r["setting"], G.other_axes(r["axes"]), G.target_of(r)) for r in rows})
+    nr, nc, fig, axs = _map_grid(plt, len(maps))
+    colors = _colors({_line_key(r) for r in rows})
     for ax, m in zip(axs.flat, maps):
         mrows = [r for r in rows if G.map_name(r) == m]
         levels = sorted({int(r["agents"]) for r in mrows})
         nscen = len({r["scen_index"] for r in mrows}) or 1
         lines = defaultdict(lambda: defaultdict(int))
         for r in mrows:
-            lines[(r["setting"], G.other_axes(r["axes"]), G.target_of(r))][int(r["agents"])] += St.is_solved(r)
-        for (s, ax_key, tgt), solved in sorted(lines.items()):
-            ax.plot(levels, [solved.get(k, 0) / nscen for k in levels], marker="o", ms=3,
-                    ls="-" if tgt else "--", color=colors[(s, ax_key, tgt)], label=_line_label(s, ax_key) + (" target" if tgt else ""))
+            lines[_line_key(r)][int(r["agents"])] += St.is_solved(r)
+        for key, solved in sorted(lines.items()):
+            _plot_line(ax, levels, [solved.get(k, 0) / nscen for k in levels], key, colors)
         ax.set_ylim(-0.05, 1.05)
-        ax.set_title(m, fontsize=9)
-        ax.set_xlabel("agents", fontsize=8)
-        ax.set_ylabel("success rate", fontsize=8)
-        ax.tick_params(labelsize=7)
+        _agents_axes(ax, m, "success rate")
     return _finish_map_grid(plt, fig, axs, len(maps), nr, nc, path,
                             title + " (solid: target conflicts counted, dashed: not)")
 
@@ -170,27 +188,22 @@ def metric_vs_agents(rows, path, title, metric, ylabel, logy=True):
     maps = G.maps_in_order(rows)
     if not maps:
         return False
-    nr, nc = _grid(len(maps))
-    fig, axs = plt.subplots(nr, nc, figsize=(4 * nc, 3.2 * nr), squeeze=False)
-    colors = _colors({(r["setting"], G.other_axes(r["axes"]), G.target_of(r)) for r in rows})
+    nr, nc, fig, axs = _map_grid(plt, len(maps))
+    colors = _colors({_line_key(r) for r in rows})
     any_pts = False
     for ax, m in zip(axs.flat, maps):
         lines = defaultdict(lambda: defaultdict(list))
         for r in rows:
             if G.map_name(r) == m and St.is_solved(r):
-                lines[(r["setting"], G.other_axes(r["axes"]), G.target_of(r))][int(r["agents"])].append(metric(r))
-        for (s, ax_key, tgt), series in sorted(lines.items()):
+                lines[_line_key(r)][int(r["agents"])].append(metric(r))
+        for key, series in sorted(lines.items()):
             xs = sorted(series)
             ys = [sum(series[x]) / len(series[x]) for x in xs]
             any_pts = True
-            ax.plot(xs, [max(y, 0.5) if logy else y for y in ys], marker="o", ms=3, ls="-" if tgt else "--",
-                    color=colors[(s, ax_key, tgt)], label=_line_label(s, ax_key) + (" target" if tgt else ""))
+            _plot_line(ax, xs, [max(y, 0.5) if logy else y for y in ys], key, colors)
         if logy:
             ax.set_yscale("log")
-        ax.set_title(m, fontsize=9)
-        ax.set_xlabel("agents", fontsize=8)
-        ax.set_ylabel(ylabel, fontsize=8)
-        ax.tick_params(labelsize=7)
+        _agents_axes(ax, m, ylabel)
     if not any_pts:
         plt.close(fig)
         return False
@@ -207,8 +220,7 @@ def grid_heatmap(cells, r_values, wh_values, path, title):
     maps = list(cells)
     if not maps or len(r_values) < 2 or len(wh_values) < 2:
         return False
-    nr, nc = _grid(len(maps))
-    fig, axs = plt.subplots(nr, nc, figsize=(3.6 * nc, 3.2 * nr), squeeze=False)
+    nr, nc, fig, axs = _map_grid(plt, len(maps), width=3.6)
     vals = [v for m in maps for v in cells[m].values() if v == v and v > 0]
     lo, hi = (min(vals), max(vals)) if vals else (0.5, 2)
     norm = mcolors.LogNorm(vmin=min(lo, 0.99), vmax=max(hi, 1.01))
@@ -224,10 +236,4 @@ def grid_heatmap(cells, r_values, wh_values, path, title):
         ax.set_xlabel("w_h", fontsize=8)
         ax.set_ylabel("r", fontsize=8)
         ax.set_title(m, fontsize=9)
-    for ax in list(axs.flat)[len(maps):]:
-        ax.axis("off")
-    fig.colorbar(im, ax=axs.ravel().tolist(), shrink=0.8, label="median speedup")
-    fig.suptitle(title, fontsize=10)
-    _save(fig, path)
-    plt.close(fig)
-    return True
+    return _finish_map_grid(plt, fig, axs, len(maps), nr, nc, path, title, colorbar=(im, "median speedup"))

@@ -16,12 +16,8 @@ const char* to_string(ConstraintType t) {
 
 void ConstraintTable::reset(int cells) {
   head_.assign(static_cast<size_t>(cells), -1);
-  entries_.clear();
-  touched_.clear();
-  length_min_ = 0;
-  length_max_ = kInfTime;
-  max_time_ = -1;
-  count_ = 0;
+  touched_.clear();  // every head_ is -1 already
+  clear();
 }
 
 void ConstraintTable::clear() {
