@@ -97,7 +97,8 @@ void write_trace(const TraceData& d, std::ostream& out) {
   for (const TraceSearch& s : d.searches) {
     w.search_begin(s.id, s.node, s.agent, s.num_constraints, s.r, 0);
     const PopColumns& p = d.pops;
-    for (uint64_t i = s.pop_begin; i < s.pop_begin + s.pop_count; ++i)
+    const size_t begin = static_cast<size_t>(s.pop_begin), end = begin + static_cast<size_t>(s.pop_count);
+    for (size_t i = begin; i < end; ++i)
       w.pop(p.cell[i], p.t[i], p.g[i], p.h[i], p.c[i], p.f_open[i], p.f_focal[i], p.open[i], p.focal[i], p.f_best[i]);
     w.search_end(s.found, s.aborted, s.lb, s.conflicts, s.expanded, s.generated, s.pop_count, 0, d.path_cells(s.path));
   }

@@ -597,7 +597,8 @@ class Reader : public nlohmann::json_sax<json> {
       if (chunk_len_[i] != n) bad_pops("columns of a chunk have different lengths");
     if (chunk_n_ >= 0 && static_cast<uint64_t>(chunk_n_) != n)
       bad_pops("chunk says n=" + std::to_string(chunk_n_) + " but has " + std::to_string(n) + " pops");
-    for (int32_t c : std::span<const int32_t>(d_.pops.cell.data() + chunk_start_, n)) cell_checked(c);
+    for (int32_t c : std::span<const int32_t>(d_.pops.cell.data() + chunk_start_, static_cast<size_t>(n)))
+      cell_checked(c);
   }
 
   TraceData& d_;

@@ -120,7 +120,7 @@ TEST_CASE("adaptive r: cost <= w_so * optimal on brute-forced tiny instances", "
         SolverOptions o = adaptive(hl, w, 4);
         o.node_limit = 100000;
         const Stats st = testing::solve_checked(inst, o);
-        REQUIRE(st.cost <= w * static_cast<double>(opt) + 1e-9);
+        REQUIRE(static_cast<double>(st.cost) <= w * static_cast<double>(opt) + 1e-9);
         if (w == 1.0) REQUIRE(st.cost == opt);
       }
     ++compared;
