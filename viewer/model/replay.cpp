@@ -97,8 +97,8 @@ void reset(ReplayCache& R, const Run& run, int search) {
   R.bound.resize(static_cast<size_t>(n));
   R.bound_max.resize(static_cast<size_t>(n));
   R.g_wh_h.resize(static_cast<size_t>(n));
-  for (int64_t i = 0; i < n; ++i) {
-    const uint64_t k = s.pop_begin + static_cast<uint64_t>(i);
+  for (size_t i = 0; i < static_cast<size_t>(n); ++i) {
+    const size_t k = static_cast<size_t>(s.pop_begin) + i;
     R.bound[i] = static_cast<float>(w_f * d.pops.f_best[k]);
     R.bound_max[i] = i > 0 ? std::max(R.bound_max[i - 1], R.bound[i]) : R.bound[i];
     R.g_wh_h[i] = static_cast<float>(d.pops.g[k] + w_h * d.pops.h[k]);
@@ -145,20 +145,21 @@ void build_trail(ReplayCache& R, const TraceData& d, int64_t pop) {
   R.trail_complete = true;
   R.trail_pop = pop;
   if (R.search < 0 || pop < 0) return;
-  const uint64_t b = d.searches[R.search].pop_begin;
+  const size_t b = static_cast<size_t>(d.searches[R.search].pop_begin);  // pops of a search are in memory
   const PopColumns& P = d.pops;
   if (R.states.empty()) {
-    const int64_t n = recorded_pops(d, R.search);
-    R.states.resize(static_cast<size_t>(n));
-    for (int64_t i = 0; i < n; ++i) R.states[i] = {state_key(P.cell[b + i], P.t[b + i]), static_cast<uint32_t>(i)};
+    R.states.resize(static_cast<size_t>(recorded_pops(d, R.search)));
+    for (size_t i = 0; i < R.states.size(); ++i)
+      R.states[i] = {state_key(P.cell[b + i], P.t[b + i]), static_cast<uint32_t>(i)};
     std::sort(R.states.begin(), R.states.end());
   }
   const Grid& G = d.grid;
   int64_t cur = pop;
-  R.trail.push_back(P.cell[b + cur]);
+  auto at = [&](int64_t i) { return b + static_cast<size_t>(i); };  // column index of this search's pop i
+  R.trail.push_back(P.cell[at(cur)]);
   R.trail_pops.push_back(cur);
   for (int guard = 0; guard < 1 << 20; ++guard) {
-    const int32_t g = P.g[b + cur], t = P.t[b + cur], cell = P.cell[b + cur], c = P.c[b + cur];
+    const int32_t g = P.g[at(cur)], t = P.t[at(cur)], cell = P.cell[at(cur)], c = P.c[at(cur)];
     if (g <= 0) break;
     const int r0 = G.row(cell), c0 = G.col(cell);
     const int nb[5][2] = {{r0, c0}, {r0 - 1, c0}, {r0 + 1, c0}, {r0, c0 - 1}, {r0, c0 + 1}};
@@ -175,7 +176,7 @@ void build_trail(ReplayCache& R, const TraceData& d, int64_t pop) {
         const uint64_t key = state_key(from, tp);
         auto it = std::lower_bound(R.states.begin(), R.states.end(), ReplayCache::StateRef{key, 0});
         for (; it != R.states.end() && it->key == key && it->pop < cur; ++it) {
-          const uint64_t i = b + it->pop;
+          const size_t i = b + it->pop;
           if (P.g[i] != g - 1 || P.c[i] > c) continue;
           ++candidates;
           if (best < 0 || P.c[i] < best_c || (P.c[i] == best_c && it->pop < best)) best = it->pop, best_c = P.c[i];
@@ -188,7 +189,7 @@ void build_trail(ReplayCache& R, const TraceData& d, int64_t pop) {
     }
     if (candidates > 1) ++R.ambiguous_steps;
     cur = best;
-    R.trail.push_back(P.cell[b + cur]);
+    R.trail.push_back(P.cell[at(cur)]);
     R.trail_pops.push_back(cur);
   }
   std::reverse(R.trail.begin(), R.trail.end());
