@@ -64,8 +64,10 @@ void build_work(const Run& run, WorkSeries& w) {
     w.pops_per_call[s] = static_cast<float>(e);
     if (x.pop_count > 0) {
       const uint64_t last = x.pop_begin + x.pop_count - 1;
-      if (last < d.pops.size())
-        w.open_end[s] = static_cast<float>(d.pops.open[last]), w.focal_end[s] = static_cast<float>(d.pops.focal[last]);
+      if (last < d.pops.size()) {
+        const size_t i = static_cast<size_t>(last);  // < size(): fits
+        w.open_end[s] = static_cast<float>(d.pops.open[i]), w.focal_end[s] = static_cast<float>(d.pops.focal[i]);
+      }
     }
     const size_t ph = static_cast<size_t>(std::clamp(w.search_phase[s], -1, S - 1) + 1);
     pops_in_phase[ph] += e;

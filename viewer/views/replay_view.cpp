@@ -204,7 +204,7 @@ void draw_replay_view(Run& run, ReplayUi& ui) {
     ImGui::TextColored(
         ImVec4(1, 0.8f, 0.3f, 1),
         "f_open %g > bound: it entered FOCAL under the bound %g before F_best fell (g + w_h h is not monotone)",
-        v.f_open, R.bound_max[run.cursor.pop]);
+        v.f_open, R.bound_max[static_cast<size_t>(run.cursor.pop)]);
   draw_key_bar(k, ImGui::GetContentRegionAvail().x - 8);
   if (k.lexicographic)
     ImGui::TextWrapped(
