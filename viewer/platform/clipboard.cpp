@@ -13,11 +13,14 @@ namespace weecbs::platform {
 namespace {
 
 // Asynchronous and permission-gated: a failure only means the OS clipboard misses it.
+// JavaScript below: clang-format would break it (=== and regex literals).
+// clang-format off
 EM_JS(void, weecbs_js_copy, (const char* text), {
   try {
-    if (navigator.clipboard) navigator.clipboard.writeText(UTF8ToString(text)).catch(function(){});
+    if (navigator.clipboard) navigator.clipboard.writeText(UTF8ToString(text)).catch(function() {});
   } catch (e) {}
 });
+// clang-format on
 
 void web_set_clipboard(void*, const char* text) {
   SDL_SetClipboardText(text);  // in-page copy, so paste inside the app works synchronously

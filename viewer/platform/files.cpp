@@ -34,11 +34,14 @@ bool write_file_atomic(const std::string& path, std::string_view bytes, std::str
 
 #ifdef __EMSCRIPTEN__
 // web/weecbs.js defines Module.weecbsDownload(name, bytes): a Blob over this HEAPU8 view.
+// JavaScript below: clang-format would break it (=== and regex literals).
+// clang-format off
 EM_JS(int, weecbs_js_download, (const char* name, const char* data, int len), {
   if (!Module.weecbsDownload) return 0;
   Module.weecbsDownload(UTF8ToString(name), HEAPU8.subarray(data, data + len));
   return 1;
 });
+// clang-format on
 #endif
 
 bool save_file(const std::string& name, std::string_view bytes) {

@@ -26,8 +26,10 @@
 
 // The URL hash (without '#') at start, and the page's hash setter (web/weecbs.js debounces it
 // and uses history.replaceState: no history entry, no hashchange event).
+// JavaScript below: clang-format would break it (=== and regex literals).
+// clang-format off
 EM_JS(char*, weecbs_js_initial_hash, (), {
-  const raw = (window.location.hash || "").replace(/ ^# /, "");
+  const raw = (window.location.hash || "").replace(/^#/, "");
   const n = lengthBytesUTF8(raw) + 1;
   const p = _malloc(n);
   stringToUTF8(raw, p, n);
@@ -36,6 +38,7 @@ EM_JS(char*, weecbs_js_initial_hash, (), {
 EM_JS(void, weecbs_js_set_hash, (const char* link), {
   if (Module.weecbsSetHash) Module.weecbsSetHash(UTF8ToString(link));
 });
+// clang-format on
 #endif
 
 namespace weecbs::platform {

@@ -18,10 +18,12 @@ namespace weecbs::platform {
 #ifdef __EMSCRIPTEN__
 // The page's localStorage, keys prefixed "weecbs:". localStorage can throw (storage off,
 // sandboxed frames, quota): then the value lives in memory for this session only.
+// JavaScript below: clang-format would break it (=== and regex literals).
+// clang-format off
 EM_JS(char*, weecbs_js_load_setting, (const char* key), {
   try {
     const v = window.localStorage.getItem("weecbs:" + UTF8ToString(key));
-    if (v == = null) return 0;
+    if (v === null) return 0;
     const n = lengthBytesUTF8(v) + 1;
     const p = _malloc(n);
     stringToUTF8(v, p, n);
@@ -38,6 +40,7 @@ EM_JS(int, weecbs_js_store_setting, (const char* key, const char* value), {
     return 0;
   }
 });
+// clang-format on
 
 namespace {
 std::map<std::string, std::string>& fallback() {
