@@ -17,12 +17,8 @@ const char* to_string(ConstraintType t) {
 void ConstraintTable::reset(int cells) {
   head_.assign(static_cast<size_t>(cells), -1);
   any_.assign((static_cast<size_t>(cells) + 63) / 64, 0);
-  entries_.clear();
-  touched_.clear();
-  length_min_ = 0;
-  length_max_ = kInfTime;
-  max_time_ = -1;
-  count_ = 0;
+  touched_.clear();  // every head_ is -1 and every any_ bit 0 already
+  clear();
 }
 
 void ConstraintTable::clear() {
