@@ -2,7 +2,7 @@
 import os
 import time
 
-from . import csvlog, fmt as F, groups as G, oracle as OR, paper_values as PV, plots as PL, stats as St
+from . import csvlog, fmt as F, groups as G, oracle as OR, paper_values as PV, plots as PL, protocol, stats as St
 from .atomic import write_atomic
 
 TARGET_TITLE = {True: "target conflicts counted (the paper's original code: Tables 1-4)",
@@ -255,9 +255,35 @@ def overview(rows_by_sweep):
                     "solver commit"], body)
 
 
+SWEEPS = {}  # name -> the parsed sweep shipped in bench/sweeps (filled by sweep_titles)
+
+
+def progress_note(name, rows):
+    """For a sweep shipped in bench/sweeps whose runs are not all done: what is still open, so
+    that a table over a partial sweep is read as one."""
+    sw = SWEEPS.get(name)
+    if sw is None:
+        return []
+    done = {r["run_id"]: r for r in rows}
+    states = [(c, protocol.chain_state(sw, c, done)) for c in sw.chains]
+    open_ = [(c, st) for c, st in states if not st.finished]
+    if not open_:
+        return [f"All {len(sw.chains)} chains of `bench/sweeps/{name}` are finished.", ""]
+    by_map = {}
+    for c, st in open_:
+        by_map.setdefault(c.map, []).append(c)
+    untouched = sorted(m for m, cs in by_map.items() if not any(r["map"] == m + ".map" or r["map"] == m
+                                                                   for r in rows))
+    return [f"**In progress:** {len(open_)} of {len(sw.chains)} chains of `bench/sweeps/{name}` are open (at most "
+            f"{sum(st.remaining for _, st in open_)} runs left), on {', '.join(sorted(by_map))}"
+            + (f"; not started on {', '.join(untouched)}" if untouched else "") + ". Tables over it compare the "
+            "runs done so far: a method whose runs on a map have not all run yet is charged there with those it "
+            "has not done.", ""]
+
+
 def sweep_titles():
     """Titles of the sweeps shipped in bench/sweeps (the run CSV carries only their names); also
-    records each one's setting order in G.ORDER."""
+    records each one's setting order in G.ORDER and the parsed sweep in SWEEPS."""
     import glob
     from . import sweep as S
     out = {}
@@ -268,6 +294,7 @@ def sweep_titles():
             out[str(doc["name"])] = str(doc.get("title", doc["name"]))
             sw = S.parse(doc, None, check_files=False)
             G.ORDER[sw.name] = list(dict.fromkeys(c.setting.label for c in sw.chains))
+            SWEEPS[sw.name] = sw
         except (OSError, ValueError, KeyError):
             continue
     return out
@@ -290,6 +317,7 @@ def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on
     for name, srows in by_sweep.items():
         kind = srows[0]["table"]
         md += [f"## {titles.get(name, name)}" + (f" (`{name}`)" if name in titles else ""), ""]
+        md += progress_note(name, srows)
         md += timing_note(srows)
         md += SECTIONS.get(kind, speedup_section)(srows, name)
         md += grid_section(srows)

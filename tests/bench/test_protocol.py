@@ -73,5 +73,25 @@ class StopRule(unittest.TestCase):
         self.assertFalse(finished)
 
 
+
+class ReportProgress(unittest.TestCase):
+    def test_a_partial_sweep_says_what_is_open(self):
+        from weebench import report
+        sw = S.parse(dict(DOC, maps=["m", "n"]), None, check_files=False)
+        report.SWEEPS["p"] = sw
+        try:
+            m = next(c for c in sw.chains if c.map == "m")
+            rows = [dict(row, map="m.map", run_id=rid) for rid, row in finish(sw, m, 10, 0).items()]
+            note = "\n".join(report.progress_note("p", rows))
+            self.assertIn("**In progress:** 1 of 2 chains", note)   # m stopped (all failed), n open
+            self.assertIn("not started on n", note)
+            n = next(c for c in sw.chains if c.map == "n")
+            rows += [dict(row, map="n.map", run_id=rid) for rid, row in finish(sw, n, 10, 0).items()]
+            self.assertIn("All 2 chains", "\n".join(report.progress_note("p", rows)))
+            self.assertEqual(report.progress_note("not-shipped", rows), [])
+        finally:
+            del report.SWEEPS["p"]
+
+
 if __name__ == "__main__":
     unittest.main()
