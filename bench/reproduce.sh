@@ -18,6 +18,7 @@
 # docs/results/protocol/. Interrupt and rerun at will: finished runs are never redone. A fresh
 # checkout resumes from those CSVs with a snapshot of the commit that made them:
 #   WEECBS_SOLVER="$(bench/snapshot.sh 0d54557)" PROTOCOL=1 bench/reproduce.sh
+# RETRY_LOADED=0.9 also redoes the runs that got under 90% of a CPU (bench run --retry-loaded).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bench="$root/bench/bench"
@@ -56,7 +57,8 @@ if [ "${PROTOCOL:-0}" = 1 ]; then
         mkdir -p "$out/p-$s" && cp "$pruns/$s.csv" "$out/p-$s/results.csv"
         echo "reproduce: $s resumes from $pruns/$s.csv" >&2
       fi
-      "$bench" run "$root/bench/sweeps/$s.toml" -j "${JOBS:-2}" --out "$out/p-$s" ${ref_w:+--reference-w "$ref_w"}
+      "$bench" run "$root/bench/sweeps/$s.toml" -j "${JOBS:-2}" --out "$out/p-$s" ${ref_w:+--reference-w "$ref_w"} \
+        ${RETRY_LOADED:+--retry-loaded "$RETRY_LOADED"}
       cp "$out/p-$s/results.csv" "$pruns/.$s.csv.tmp" && mv "$pruns/.$s.csv.tmp" "$pruns/$s.csv"
     fi
     [ -f "$pruns/$s.csv" ] && csvs+=("$pruns/$s.csv")
