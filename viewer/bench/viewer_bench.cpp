@@ -241,13 +241,11 @@ int main(int argc, char** argv) {
   std::snprintf(note, sizeof note, "(%d nodes drawn)", ct.drawn_nodes);
   std::printf("%44s %s\n", "", note);
   select_node(*run, 0);
-  measure(
-      "CT view: stepping n every frame",
-      [&](int) {
-        const int nx = next_expansion(*run, run->cursor.node);
-        select_node(*run, nx >= 0 ? nx : 0);
-      },
-      ct_body, "(includes the node detail rebuild)");
+  auto step_next = [&](int) {  // the key n: the next expansion, wrapping to the root
+    const int nx = next_expansion(*run, run->cursor.node);
+    select_node(*run, nx >= 0 ? nx : 0);
+  };
+  measure("CT view: stepping n every frame", step_next, ct_body, "(includes the node detail rebuild)");
 
   // Map view
   select_node(*run, sol);
@@ -268,13 +266,7 @@ int main(int argc, char** argv) {
   run->playback.playing = false;
   map.fit_request = true;
   select_node(*run, 0);
-  measure(
-      "map view: stepping n every frame",
-      [&](int) {
-        const int nx = next_expansion(*run, run->cursor.node);
-        select_node(*run, nx >= 0 ? nx : 0);
-      },
-      map_body, "(includes the node detail rebuild)");
+  measure("map view: stepping n every frame", step_next, map_body, "(includes the node detail rebuild)");
 
   // The whole app: menu, inspector, stats, map and CT panels, as the user sees it.
   if (!trace.empty()) {
