@@ -24,13 +24,17 @@ struct OpenAfter {
     return a.h > b.h || (a.h == b.h && a.node > b.node);
   }
 };
-// Closed-table slot of key (t << 33 | cell << 1 | wait_at_goal): the cell plus a pseudo-random
-// offset per timestep. Successors of one expansion (cell +- 1, +- width at t + 1) fall into
-// one or two cache lines, and the frontier's lines are reused by its neighbours' expansions; a
-// fully mixed hash missed the cache on nearly every lookup on the 256x256 maps.
+// Closed-table slot of key (t << 33 | cell << 1 | wait_at_goal): cells come in blocks of four
+// consecutive cells, one cache line of slots, and a block of one timestep goes to a hashed
+// place. A successor one cell over usually shares its parent's line (the prefetch below loads
+// the others); a block's four slots are its own unless another block hashes onto them, so
+// probe chains stay short. (Laying a whole timestep's cells out contiguously at a per-timestep
+// offset kept more successors in one line, but the dense frontier bands of different
+// timesteps overlapped: on a 32x32 map a lookup probed about ten slots.)
 inline size_t slot_of(uint64_t key) {
-  const uint32_t cell = static_cast<uint32_t>(key >> 1), t = static_cast<uint32_t>(key >> 33);
-  return static_cast<size_t>(cell + t * 0x9e3779b1u + static_cast<uint32_t>(key & 1));
+  const uint64_t cell = (key >> 1) & 0xFFFFFFFFu, t = key >> 33;
+  const uint64_t x = ((t << 32) | (cell >> 2)) * 0x9E3779B97F4A7C15ull;
+  return static_cast<size_t>(((x >> 32) << 2) + (cell & 3) + (key & 1));
 }
 
 struct FocalAfter {
@@ -178,7 +182,7 @@ size_t LowLevelSearch::bytes() const {
   size_t b = nodes_.capacity() * sizeof(Node) + open_.capacity() * sizeof(OpenEntry) +
              rest_.capacity() * sizeof(OpenEntry) + focal_.capacity() * sizeof(FocalEntry) +
              (hash_.capacity() + hash_live_.capacity()) * sizeof(Slot) +
-             (g_count_.capacity() + f_count_.capacity()) * 4;
+             (g_count_.capacity() + f_count_.capacity()) * 4 + nodes_hint_.capacity() * sizeof(size_t);
   for (const auto& v : buckets_) b += v.capacity() * sizeof(Waiting) + sizeof(v);
   return b;
 }
@@ -206,7 +210,7 @@ void LowLevelSearch::grow_hash() {
   }
 }
 
-int LowLevelSearch::find_or_insert(uint64_t key, int node_if_new, bool& inserted) {
+inline int LowLevelSearch::find_or_insert(uint64_t key, int node_if_new, bool& inserted) {
   if ((hash_used_ + 1) * 2 > hash_size_) grow_hash();
   const size_t mask = hash_size_ - 1;
   size_t i = slot_of(key) & mask;
@@ -245,6 +249,10 @@ const LLResult& LowLevelSearch::run(const LLQuery& q, const Policy& p, const Dea
       break;
     }
   }
+  if (q.agent >= 0) {
+    if (static_cast<size_t>(q.agent) >= nodes_hint_.size()) nodes_hint_.resize(static_cast<size_t>(q.agent) + 1, 0);
+    nodes_hint_[q.agent] = nodes_.size();
+  }
   return result_;
 }
 
@@ -259,10 +267,14 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
   focal_popped_ = false;
   rest_.clear();
   next_stamp();
-  // Start at the size the previous search needed: searches of one solve are alike, and
-  // regrowing from small costs rehashes while a too-large table costs cache misses.
+  // Start at the size this agent's previous search needed (or the last search's): an agent's
+  // searches in one solve are alike, and regrowing from small costs rehashes while a
+  // too-large table costs cache misses.
+  const size_t hint = static_cast<size_t>(q.agent) < nodes_hint_.size() && nodes_hint_[q.agent] > 0
+                          ? nodes_hint_[q.agent]
+                          : last_nodes_;
   hash_size_ = 1 << 10;
-  while (hash_size_ < 2 * last_nodes_ && hash_size_ < (size_t{1} << 22)) hash_size_ *= 2;
+  while (hash_size_ < 2 * hint && hash_size_ < (size_t{1} << 22)) hash_size_ *= 2;
   if (hash_.size() < hash_size_) hash_.resize(hash_size_, Slot{0, -1, 0});
   hash_used_ = 0;
 

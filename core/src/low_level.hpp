@@ -72,7 +72,7 @@ class LowLevelSearch {
  private:
   template <class Keys, bool kTrace>
   void search(const LLQuery& q, const Keys& keys, const Deadline* deadline, Observer* obs);
-  int find_or_insert(uint64_t key, int node_if_new, bool& inserted);
+  [[gnu::always_inline]] int find_or_insert(uint64_t key, int node_if_new, bool& inserted);
   void grow_hash();
 
   const Grid* grid_ = nullptr;
@@ -104,7 +104,8 @@ class LowLevelSearch {
   size_t hash_size_ = 0;         // active power-of-two size (small searches stay in cache)
   uint32_t stamp_ = 0;
   size_t hash_used_ = 0;
-  size_t last_nodes_ = 0;  // nodes of the previous successful search (sizes the next table)
+  size_t last_nodes_ = 0;           // nodes of the previous successful search (sizes the next table)
+  std::vector<size_t> nodes_hint_;  // per agent: nodes of its previous search (sizes its next table)
   void next_stamp();
   std::vector<int32_t> path_;
   LLResult result_;
