@@ -37,10 +37,13 @@ inline size_t slot_of(uint64_t key) {
   return static_cast<size_t>(((x >> 32) << 2) + (cell & 3) + (key & 1));
 }
 
+// FOCAL's order as one 128-bit comparison, without branches: in a heap the outcome is a coin
+// flip, so a mispredicted branch per comparison cost more than the comparison.
 struct FocalAfter {
   bool operator()(const LowLevelSearch::FocalEntry& a, const LowLevelSearch::FocalEntry& b) const {
-    if (a.k1 != b.k1) return a.k1 > b.k1;
-    return a.k2 > b.k2 || (a.k2 == b.k2 && a.node > b.node);
+    __extension__ using u128 = unsigned __int128;
+    const u128 ka = (static_cast<u128>(a.k1) << 64) | a.k2, kb = (static_cast<u128>(b.k1) << 64) | b.k2;
+    return (ka > kb) | ((ka == kb) & (a.node > b.node));
   }
 };
 
@@ -55,7 +58,7 @@ void sift_down(std::vector<E>& h, size_t i, After after) {
   while (true) {
     size_t c = 2 * i + 1;
     if (c >= n) break;
-    if (c + 1 < n && after(h[c], h[c + 1])) ++c;
+    c += static_cast<size_t>((c + 1 < n) & after(h[c], h[c + 1]));  // no branch on the coin flip
     if (!after(x, h[c])) break;
     h[i] = h[c];
     i = c;
