@@ -43,7 +43,8 @@ struct FocalAfter {
   bool operator()(const LowLevelSearch::FocalEntry& a, const LowLevelSearch::FocalEntry& b) const {
     __extension__ using u128 = unsigned __int128;
     const u128 ka = (static_cast<u128>(a.k1) << 64) | a.k2, kb = (static_cast<u128>(b.k1) << 64) | b.k2;
-    return (ka > kb) | ((ka == kb) & (a.node > b.node));
+    if (__builtin_expect(ka == kb, 0)) return a.node > b.node;  // (k1, k2) ties are rare
+    return ka > kb;
   }
 };
 
