@@ -10,8 +10,8 @@
 # The run CSVs are copied to docs/results/runs/, so the report can be rebuilt from a checkout.
 #
 # PROTOCOL=1: the full-protocol sweeps of issue 15, in this order, with the resumable runner on
-# JOBS (default 2) workers and the CPU clock: tableA1-wso2, tableA2-llstats, table4-llstats,
-# tableA1-wso, fig4-grid (PROTOCOL_SWEEPS="..." picks others from bench/sweeps/), and
+# JOBS (default 2) workers and the CPU clock: tableA1-wso2, tableA2-llstats, fig4-point,
+# table4-llstats, tableA1-wso, fig4-grid (PROTOCOL_SWEEPS="..." picks others from bench/sweeps/), and
 # tableA1-wso2-ref with the authors' W-EECBS when WEECBS_REFERENCE_W names its binary. Results
 # in out/bench/<solver commit>/p-<sweep>/; the CSVs are copied to docs/results/protocol/runs/
 # after each sweep (so they can be committed as they grow) and the report is written to
@@ -42,7 +42,7 @@ if [ -n "$only" ]; then
 fi
 echo "reproduce: solver $solver (commit $commit), results in $out" >&2
 if [ "${PROTOCOL:-0}" = 1 ]; then
-  read -r -a psweeps <<< "${PROTOCOL_SWEEPS:-tableA1-wso2 tableA2-llstats table4-llstats tableA1-wso fig4-grid}"
+  read -r -a psweeps <<< "${PROTOCOL_SWEEPS:-tableA1-wso2 tableA2-llstats fig4-point table4-llstats tableA1-wso fig4-grid}"
   ref_w="${WEECBS_REFERENCE_W:-}"
   [ -n "$ref_w" ] && [ -z "${PROTOCOL_SWEEPS:-}" ] && psweeps=("${psweeps[0]}" tableA1-wso2-ref "${psweeps[@]:1}")
   pruns="$root/docs/results/protocol/runs"
