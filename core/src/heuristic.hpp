@@ -33,7 +33,8 @@ class GridBfs {
 
  private:
   int width_, height_, pw_;
-  std::vector<uint8_t> free_;
+  std::vector<uint16_t> init_;     // padded: kUnreachable on free cells, 0 on blocked ones
+  std::vector<uint16_t> blocked_;  // unpadded: 0xFFFF on blocked cells
   std::vector<uint16_t> dist_;
   std::vector<int32_t> queue_;
 };
