@@ -185,8 +185,8 @@ void LowLevelSearch::reset(const Grid& g) {
 size_t LowLevelSearch::bytes() const {
   size_t b = nodes_.capacity() * sizeof(Node) + open_.capacity() * sizeof(OpenEntry) +
              rest_.capacity() * sizeof(OpenEntry) + focal_.capacity() * sizeof(FocalEntry) +
-             (hash_.capacity() + hash_live_.capacity()) * sizeof(Slot) +
-             (g_count_.capacity() + f_count_.capacity()) * 4 + nodes_hint_.capacity() * sizeof(size_t);
+             hash_.capacity() * sizeof(Slot) + (g_count_.capacity() + f_count_.capacity()) * 4 +
+             nodes_hint_.capacity() * sizeof(size_t);
   for (const auto& v : buckets_) b += v.capacity() * sizeof(Waiting) + sizeof(v);
   return b;
 }
@@ -198,19 +198,20 @@ void LowLevelSearch::next_stamp() {
   }
 }
 
+// Doubles the table and reinserts every key of this search. The nodes are exactly those keys
+// (a node is made when its key is first inserted), so they are read from nodes_, in order,
+// instead of scanning the old table for live slots.
 void LowLevelSearch::grow_hash() {
-  hash_live_.clear();
-  for (size_t i = 0; i < hash_size_; ++i)
-    if (hash_[i].stamp == stamp_) hash_live_.push_back(hash_[i]);
   next_stamp();
   hash_size_ *= 2;
   if (hash_.size() < hash_size_) hash_.resize(hash_size_, Slot{0, -1, 0});
   const size_t mask = hash_size_ - 1;
-  for (Slot s : hash_live_) {
-    size_t i = slot_of(s.key) & mask;
+  for (size_t ni = 0; ni < nodes_.size(); ++ni) {
+    const Node& n = nodes_[ni];
+    const uint64_t key = (static_cast<uint64_t>(n.t) << 33) | (static_cast<uint64_t>(n.cell) << 1) | n.wait_at_goal;
+    size_t i = slot_of(key) & mask;
     while (hash_[i].stamp == stamp_) i = (i + 1) & mask;
-    s.stamp = stamp_;
-    hash_[i] = s;
+    hash_[i] = Slot{key, static_cast<int32_t>(ni), stamp_};
   }
 }
 
@@ -278,7 +279,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
                           ? nodes_hint_[q.agent]
                           : last_nodes_;
   hash_size_ = 1 << 10;
-  while (hash_size_ < 2 * hint && hash_size_ < (size_t{1} << 22)) hash_size_ *= 2;
+  while (hash_size_ < 4 * hint && hash_size_ < (size_t{1} << 22)) hash_size_ *= 2;
   if (hash_.size() < hash_size_) hash_.resize(hash_size_, Slot{0, -1, 0});
   hash_used_ = 0;
 

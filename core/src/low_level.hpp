@@ -99,9 +99,8 @@ class LowLevelSearch {
     int32_t node;
     uint32_t stamp;
   };
-  std::vector<Slot> hash_;       // open addressing; slots of older searches have older stamps
-  std::vector<Slot> hash_live_;  // scratch for rehashing
-  size_t hash_size_ = 0;         // active power-of-two size (small searches stay in cache)
+  std::vector<Slot> hash_;  // open addressing; slots of older searches have older stamps
+  size_t hash_size_ = 0;    // active power-of-two size (small searches stay in cache)
   uint32_t stamp_ = 0;
   size_t hash_used_ = 0;
   size_t last_nodes_ = 0;           // nodes of the previous successful search (sizes the next table)
