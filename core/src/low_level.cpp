@@ -57,12 +57,21 @@ void sift_down(std::vector<E>& h, size_t i, After after) {
   const size_t n = h.size();
   const E x = h[i];
   while (true) {
-    size_t c = 2 * i + 1;
+    const size_t c = 4 * i + 1;
     if (c >= n) break;
-    c += static_cast<size_t>((c + 1 < n) & after(h[c], h[c + 1]));  // no branch on the coin flip
-    if (!after(x, h[c])) break;
-    h[i] = h[c];
-    i = c;
+    size_t best;
+    if (c + 3 < n) {  // the usual case: the best of four as a tournament, no branch on its outcomes
+      const size_t a = c + static_cast<size_t>(after(h[c], h[c + 1]));
+      const size_t b = c + 2 + static_cast<size_t>(after(h[c + 2], h[c + 3]));
+      best = after(h[a], h[b]) ? b : a;
+    } else {
+      best = c;
+      for (size_t k = c + 1; k < n; ++k)
+        if (after(h[best], h[k])) best = k;
+    }
+    if (!after(x, h[best])) break;
+    h[i] = h[best];
+    i = best;
   }
   h[i] = x;
 }
@@ -70,7 +79,7 @@ template <class E, class After>
 void sift_up(std::vector<E>& h, size_t i, After after) {
   const E x = h[i];
   while (i > 0) {
-    const size_t p = (i - 1) / 2;
+    const size_t p = (i - 1) / 4;
     if (!after(h[p], x)) break;
     h[i] = h[p];
     i = p;
