@@ -320,7 +320,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
   auto push_focal = [&](int ni) {
     const Node& n = nodes_[ni];
     FocalEntry e;
-    K.key(n.g, n.h, n.c, n.f, mix(q.seed ^ (static_cast<uint64_t>(ni) << 20)), e);
+    K.key(n.g, n.h, n.c, K.f_open(n.g, n.h), mix(q.seed ^ (static_cast<uint64_t>(ni) << 20)), e);
     e.node = ni;
     e.version = n.version;
     if (focal_popped_) {  // the deferred pop: e replaces the expanded node's entry at the root
@@ -342,34 +342,34 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
     ++open_count;
     if constexpr (Keys::kWO) count(g_count_, n.g, 1);
     if constexpr (kIntF) {
-      const int f = static_cast<int>(n.f);
+      const int f = n.g + n.h;
       count(f_count_, f, 1);
       f_min = std::min(f_min, f);
     } else {
-      open_.push_back(OpenEntry{n.f, n.h, ni, n.version, 0});
+      open_.push_back(OpenEntry{K.f_open(n.g, n.h), n.h, ni, n.version, 0});
       std::push_heap(open_.begin(), open_.end(), OpenAfter{});
     }
     n.in_open = 1;
-    n.in_focal = force_focal || n.f <= bound;
+    n.in_focal = force_focal || K.f_open(n.g, n.h) <= bound;
     if (n.in_focal) {
       ++focal_count;
       push_focal(ni);
       return;
     }
     if constexpr (kIntF) {
-      const int f = static_cast<int>(n.f);
+      const int f = n.g + n.h;
       if (static_cast<int>(buckets_.size()) <= f) buckets_.resize(static_cast<size_t>(f) * 2 + 16);
       buckets_[f].push_back(Waiting{ni, n.version});
       buckets_used_ = std::max(buckets_used_, f + 1);
     } else {
-      rest_.push_back(OpenEntry{n.f, n.h, ni, n.version, 0});
+      rest_.push_back(OpenEntry{K.f_open(n.g, n.h), n.h, ni, n.version, 0});
       std::push_heap(rest_.begin(), rest_.end(), OpenAfter{});
     }
   };
   auto leave_open = [&](const Node& n) {
     --open_count;
     if constexpr (Keys::kWO) g_count_[n.g] -= 1;
-    if constexpr (kIntF) f_count_[static_cast<int>(n.f)] -= 1;
+    if constexpr (kIntF) f_count_[n.g + n.h] -= 1;
   };
   auto is_stale = [&](const OpenEntry& e) {
     const Node& n = nodes_[e.node];
@@ -382,12 +382,11 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
   };
 
   {  // start node
-    Node s{q.start, 0, 0, std::max<int>(htab[q.start], lower), 0, -1, 0, 0, 0, 0, 0, 0};
-    s.f = K.f_open(s.g, s.h);
+    Node s{q.start, 0, 0, std::max<int>(htab[q.start], lower), 0, -1, 0, 0, 0, 0, 0};
     nodes_.push_back(s);
     bool ins;
     find_or_insert(static_cast<uint64_t>(q.start) << 1, 0, ins);
-    f_min = static_cast<int>(s.f);
+    f_min = s.g + s.h;
     enter_open(0, true);
     R.generated = 1;
   }
@@ -452,7 +451,8 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
     ++R.expanded;
     const int cell = cur.cell, t = cur.t, g = cur.g, c = cur.c;
     if constexpr (kTrace) {
-      obs->ll_pop(LLPop{cell, t, g, cur.h, c, cur.f, K.f_focal(g, cur.h, c), open_count, focal_count, f_best});
+      obs->ll_pop(
+          LLPop{cell, t, g, cur.h, c, K.f_open(g, cur.h), K.f_focal(g, cur.h, c), open_count, focal_count, f_best});
     }
     if (cell == goal && ((!cur.wait_at_goal && g >= lower) || q.reach_only)) {
       last_nodes_ = nodes_.size();
@@ -511,19 +511,20 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
       bool inserted;
       const int mi = find_or_insert(key, static_cast<int>(nodes_.size()), inserted);
       if (inserted) {
-        nodes_.push_back(Node{next, tt, ng, nh, nc, ni, 0, wag, 0, 0, 0, nf});
+        nodes_.push_back(Node{next, tt, ng, nh, nc, ni, 0, wag, 0, 0, 0});
         enter_open(mi, false);
         ++R.generated;
         continue;
       }
       Node& m = nodes_[mi];
-      if (!(nf < m.f - kEps || (nf <= m.f + kEps && nc < m.c))) continue;
+      const double mf = K.f_open(m.g, m.h);
+      if (!(nf < mf - kEps || (nf <= mf + kEps && nc < m.c))) continue;
       const bool was_focal = m.in_open && m.in_focal;
       if (m.in_open) {
         leave_open(m);
         if (was_focal) --focal_count;
       }
-      m.g = ng, m.h = nh, m.c = nc, m.f = nf, m.parent = ni, ++m.version;
+      m.g = ng, m.h = nh, m.c = nc, m.parent = ni, ++m.version;
       enter_open(mi, was_focal);
       ++R.generated;
     }

@@ -52,12 +52,12 @@ class LowLevelSearch {
   const LLResult& run(const LLQuery& q, const Policy& p, const Deadline* deadline, Observer* obs);
   size_t bytes() const;
 
-  struct Node {
+  struct alignas(32) Node {  // 32 bytes, aligned: a node never straddles two cache lines; f_open is f(g, h)
     int32_t cell, t, g, h, c, parent;
     uint32_t version;
     uint8_t wait_at_goal, in_open, in_focal, pad;
-    double f;  // f_open
   };
+  static_assert(sizeof(Node) == 32);
   struct OpenEntry {
     double f;
     int32_t h, node;
