@@ -5,9 +5,16 @@
 #include <cstring>
 
 #include "deadline.hpp"
+#include "heuristic.hpp"
 
 namespace weecbs {
 namespace {
+
+// The start's distance to the goal for sizing the closed table (0 when unreachable).
+inline int start_distance(const LLQuery& q) {
+  const uint16_t d = q.h[q.start];
+  return d >= DistanceTables::kMaxDist ? 0 : d;
+}
 
 uint32_t mix(uint64_t x) {  // splitmix64 finaliser: seeded, deterministic tie-breaking
   x += 0x9e3779b97f4a7c15ULL;
@@ -207,12 +214,12 @@ void LowLevelSearch::next_stamp() {
   }
 }
 
-// Doubles the table and reinserts every key of this search. The nodes are exactly those keys
+// Grows the table fourfold and reinserts every key of this search. The nodes are exactly those keys
 // (a node is made when its key is first inserted), so they are read from nodes_, in order,
 // instead of scanning the old table for live slots.
 void LowLevelSearch::grow_hash() {
   next_stamp();
-  hash_size_ *= 2;
+  hash_size_ *= 4;  // each key is reinserted a third of a time on average, not once
   if (hash_.size() < hash_size_) hash_.resize(hash_size_, Slot{0, -1, 0});
   const size_t mask = hash_size_ - 1;
   for (size_t ni = 0; ni < nodes_.size(); ++ni) {
@@ -267,6 +274,7 @@ const LLResult& LowLevelSearch::run(const LLQuery& q, const Policy& p, const Dea
     if (static_cast<size_t>(q.agent) >= nodes_hint_.size()) nodes_hint_.resize(static_cast<size_t>(q.agent) + 1, 0);
     nodes_hint_[q.agent] = nodes_.size();
   }
+  nodes_per_step_ = static_cast<double>(nodes_.size()) / (start_distance(q) + 1.0);
   return result_;
 }
 
@@ -281,12 +289,12 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
   focal_popped_ = false;
   rest_.clear();
   next_stamp();
-  // Start at the size this agent's previous search needed (or the last search's): an agent's
+  // Start at the size this agent's previous search needed, or the last search's nodes per step
+  // of start-goal distance scaled to this agent's distance if that is more: an agent's
   // searches in one solve are alike, and regrowing from small costs rehashes while a
   // too-large table costs cache misses.
-  const size_t hint = static_cast<size_t>(q.agent) < nodes_hint_.size() && nodes_hint_[q.agent] > 0
-                          ? nodes_hint_[q.agent]
-                          : last_nodes_;
+  const size_t own = static_cast<size_t>(q.agent) < nodes_hint_.size() ? nodes_hint_[q.agent] : 0;
+  const size_t hint = std::max(own, static_cast<size_t>(nodes_per_step_ * (start_distance(q) + 1.0)));
   hash_size_ = 1 << 10;
   while (hash_size_ < 4 * hint && hash_size_ < (size_t{1} << 22)) hash_size_ *= 2;
   if (hash_.size() < hash_size_) hash_.resize(hash_size_, Slot{0, -1, 0});
@@ -455,7 +463,6 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
           LLPop{cell, t, g, cur.h, c, K.f_open(g, cur.h), K.f_focal(g, cur.h, c), open_count, focal_count, f_best});
     }
     if (cell == goal && ((!cur.wait_at_goal && g >= lower) || q.reach_only)) {
-      last_nodes_ = nodes_.size();
       path_.resize(static_cast<size_t>(g) + 1);
       for (int k = ni, i = g; k >= 0; k = nodes_[k].parent, --i) path_[i] = nodes_[k].cell;
       R.found = true;

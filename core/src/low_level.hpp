@@ -103,7 +103,7 @@ class LowLevelSearch {
   size_t hash_size_ = 0;    // active power-of-two size (small searches stay in cache)
   uint32_t stamp_ = 0;
   size_t hash_used_ = 0;
-  size_t last_nodes_ = 0;           // nodes of the previous successful search (sizes the next table)
+  double nodes_per_step_ = 0;       // the previous search's nodes per step of start-goal distance
   std::vector<size_t> nodes_hint_;  // per agent: nodes of its previous search (sizes its next table)
   void next_stamp();
   std::vector<int32_t> path_;
