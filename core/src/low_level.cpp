@@ -31,17 +31,22 @@ struct OpenAfter {
     return a.h > b.h || (a.h == b.h && a.node > b.node);
   }
 };
-// Closed-table slot of key (t << 33 | cell << 1 | wait_at_goal): cells come in blocks of four
-// consecutive cells, one cache line of slots, and a block of one timestep goes to a hashed
-// place. A successor one cell over usually shares its parent's line (the prefetch below loads
-// the others); a block's four slots are its own unless another block hashes onto them, so
-// probe chains stay short. (Laying a whole timestep's cells out contiguously at a per-timestep
-// offset kept more successors in one line, but the dense frontier bands of different
-// timesteps overlapped: on a 32x32 map a lookup probed about ten slots.)
+// Closed-table slot of key (t << 33 | cell << 1 | wait_at_goal): cells come in blocks of eight
+// consecutive cells, one cache line of 8-byte slots, and a block of one timestep goes to a
+// hashed place. A successor one cell over usually shares its parent's line (the prefetch
+// below loads the others); a block's slots are its own unless another block hashes onto them,
+// so probe chains stay short. (Laying a whole timestep's cells out contiguously at a
+// per-timestep offset kept more successors in one line, but the dense frontier bands of
+// different timesteps overlapped: on a 32x32 map a lookup probed about ten slots.) A slot holds
+// the node and a stamp only: the key is the node's own (t, cell, wait_at_goal), read from the
+// node, which a hit reads next anyway.
 inline size_t slot_of(uint64_t key) {
   const uint64_t cell = (key >> 1) & 0xFFFFFFFFu, t = key >> 33;
-  const uint64_t x = ((t << 32) | (cell >> 2)) * 0x9E3779B97F4A7C15ull;
-  return static_cast<size_t>(((x >> 32) << 2) + (cell & 3) + (key & 1));
+  const uint64_t x = ((t << 32) | (cell >> 3)) * 0x9E3779B97F4A7C15ull;
+  return static_cast<size_t>(((x >> 32) << 3) + (cell & 7) + (key & 1));
+}
+inline uint64_t key_of(const LowLevelSearch::Node& n) {
+  return (static_cast<uint64_t>(n.t) << 33) | (static_cast<uint64_t>(n.cell) << 1) | n.wait_at_goal;
 }
 
 // FOCAL's order as one 128-bit comparison, without branches: in a heap the outcome is a coin
@@ -220,14 +225,12 @@ void LowLevelSearch::next_stamp() {
 void LowLevelSearch::grow_hash() {
   next_stamp();
   hash_size_ *= 4;  // each key is reinserted a third of a time on average, not once
-  if (hash_.size() < hash_size_) hash_.resize(hash_size_, Slot{0, -1, 0});
+  if (hash_.size() < hash_size_) hash_.resize(hash_size_, Slot{-1, 0});
   const size_t mask = hash_size_ - 1;
   for (size_t ni = 0; ni < nodes_.size(); ++ni) {
-    const Node& n = nodes_[ni];
-    const uint64_t key = (static_cast<uint64_t>(n.t) << 33) | (static_cast<uint64_t>(n.cell) << 1) | n.wait_at_goal;
-    size_t i = slot_of(key) & mask;
+    size_t i = slot_of(key_of(nodes_[ni])) & mask;
     while (hash_[i].stamp == stamp_) i = (i + 1) & mask;
-    hash_[i] = Slot{key, static_cast<int32_t>(ni), stamp_};
+    hash_[i] = Slot{static_cast<int32_t>(ni), stamp_};
   }
 }
 
@@ -238,12 +241,12 @@ inline int LowLevelSearch::find_or_insert(uint64_t key, int node_if_new, bool& i
   while (true) {
     Slot& s = hash_[i];
     if (s.stamp != stamp_) {
-      s = Slot{key, node_if_new, stamp_};
+      s = Slot{node_if_new, stamp_};
       ++hash_used_;
       inserted = true;
       return node_if_new;
     }
-    if (s.key == key) {
+    if (key_of(nodes_[s.node]) == key) {
       inserted = false;
       return s.node;
     }
@@ -297,7 +300,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
   const size_t hint = std::max(own, static_cast<size_t>(nodes_per_step_ * (start_distance(q) + 1.0)));
   hash_size_ = 1 << 10;
   while (hash_size_ < 4 * hint && hash_size_ < (size_t{1} << 22)) hash_size_ *= 2;
-  if (hash_.size() < hash_size_) hash_.resize(hash_size_, Slot{0, -1, 0});
+  if (hash_.size() < hash_size_) hash_.resize(hash_size_, Slot{-1, 0});
   hash_used_ = 0;
 
   const ConstraintTable& ct = *q.constraints;

@@ -94,8 +94,7 @@ class LowLevelSearch {
   std::vector<std::vector<Waiting>> buckets_;
   int buckets_used_ = 0;
   std::vector<int32_t> g_count_;  // OPEN nodes per g (g_min for the improved LB)
-  struct Slot {
-    uint64_t key;
+  struct Slot {                   // the key is the node's (t, cell, wait_at_goal)
     int32_t node;
     uint32_t stamp;
   };
