@@ -79,7 +79,7 @@ class LowLevelSearch {
   std::vector<uint8_t> moves_;  // per cell: bit d set if cell + step_[d] is a free neighbour
   int step_[4] = {0, 0, 0, 0};
   std::vector<Node> nodes_;
-  // FOCAL is a lazy binary heap (stale entries are skipped on pop; the pop is deferred). OPEN depends on the
+  // FOCAL is a lazy 4-ary heap (stale entries are skipped on pop; the pop is deferred). OPEN depends on the
   // policy: with integer f (focal, wf) F_best only rises, so OPEN is a count per f and the
   // OPEN nodes outside FOCAL wait in buckets by f; with real f (wo) both are lazy heaps.
   std::vector<FocalEntry> focal_;
