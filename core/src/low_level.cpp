@@ -60,10 +60,11 @@ struct FocalAfter {
   }
 };
 
-// FOCAL's heap, with the pop deferred: the popped root stays in place until the next push,
-// which overwrites it and sifts down (the expanded node's best successor, often the next pop,
-// then stops at the root) instead of removing the root and sifting the new entry up from a
-// leaf. The entries popped are the same as with std::pop_heap / push_heap: the order is total.
+// FOCAL's heap: 4-ary (half a binary heap's levels; a node's four children are adjacent), with
+// the pop deferred: the popped root stays in place until the next push, which overwrites it
+// and sifts down (the expanded node's best successor, often the next pop, then stops at the
+// root) instead of removing the root and sifting the new entry up from a leaf. The entries
+// popped are the same as with any other heap: the order is total.
 template <class E, class After>
 void sift_down(std::vector<E>& h, size_t i, After after) {
   const size_t n = h.size();
