@@ -329,12 +329,14 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
   int f_min = 0;     // integer f: smallest f with OPEN nodes
   int g_min = 0;
 
-  auto push_focal = [&](int ni) {
-    const Node& n = nodes_[ni];
-    FocalEntry e;
-    K.key(n.g, n.h, n.c, K.f_open(n.g, n.h), mix(q.seed ^ (static_cast<uint64_t>(ni) << 20)), e);
-    e.node = ni;
-    e.version = n.version;
+  // An expansion's successors are held back and pushed together when it ends (flush_focal):
+  // the best of them takes the popped root's place, where it most likely stays, and the
+  // others enter at the leaves. Pushing them in generation order let a poor first successor
+  // sink from the root through every level while the best one climbed back up.
+  FocalEntry held[5];
+  int n_held = 0;
+  bool holding_back = false;
+  auto push_entry = [&](const FocalEntry& e) {
     if (focal_popped_) {  // the deferred pop: e replaces the expanded node's entry at the root
       focal_popped_ = false;
       focal_[0] = e;
@@ -343,6 +345,29 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
       focal_.push_back(e);
       sift_up(focal_, focal_.size() - 1, FocalAfter{});
     }
+  };
+  auto push_focal = [&](int ni) {
+    const Node& n = nodes_[ni];
+    FocalEntry e;
+    K.key(n.g, n.h, n.c, K.f_open(n.g, n.h), mix(q.seed ^ (static_cast<uint64_t>(ni) << 20)), e);
+    e.node = ni;
+    e.version = n.version;
+    if (holding_back) {
+      held[n_held++] = e;
+      return;
+    }
+    push_entry(e);
+  };
+  auto flush_focal = [&]() {
+    holding_back = false;
+    if (n_held == 0) return;
+    int best = 0;
+    for (int k = 1; k < n_held; ++k)
+      if (FocalAfter{}(held[best], held[k])) best = k;
+    push_entry(held[best]);
+    for (int k = 0; k < n_held; ++k)
+      if (k != best) push_entry(held[k]);
+    n_held = 0;
   };
   auto count = [](std::vector<int32_t>& v, int i, int d) {
     if (static_cast<int>(v.size()) <= i) v.resize(static_cast<size_t>(i) * 2 + 16, 0);
@@ -504,6 +529,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
         __builtin_prefetch(&htab[cell + step_[1]]);
       }
     }
+    holding_back = true;
     for (int d = 0; d < 5; ++d) {
       if (!((moves >> d) & 1)) continue;
       const int next = d < 4 ? cell + step_[d] : cell;
@@ -539,6 +565,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
       enter_open(mi, was_focal);
       ++R.generated;
     }
+    flush_focal();
   }
 }
 

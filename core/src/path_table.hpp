@@ -31,7 +31,7 @@ class PathTable {
 
   // Low level conflict count for one step from -> to arriving at time t: +1 if some path is
   // at `to` at t, +1 for a swap with some path, +1 if an agent already rests at `to`.
-  int step_conflicts(int from, int to, int t) const {
+  [[gnu::always_inline]] int step_conflicts(int from, int to, int t) const {
     int c = 0;
     if (occupied(to, t)) ++c;
     if (from != to && swapped(from, to, t)) ++c;
