@@ -14,7 +14,21 @@ command -v xvfb-run >/dev/null 2>&1 || { echo "xvfb-run not installed: skipped";
 mkdir -p "$outdir"
 rm -f "$outdir"/*.png "$outdir"/*.txt
 export WEECBS_CONFIG_DIR="$outdir/config"
-x() { xvfb-run -a -s "-screen 0 1280x800x24" "$viewer" "$@"; }
+# The viewer's own exit code, through a file: xvfb-run exits 5 instead when it fails to remove
+# its temporary directory after the program ended ("problem while cleaning up temporary
+# directory", seen once in a full parallel ctest run), which is not the viewer's doing.
+x() {
+  rcfile="$outdir/.viewer-rc"
+  rm -f "$rcfile"
+  xrc=0
+  RCFILE="$rcfile" xvfb-run -a -s "-screen 0 1280x800x24" sh -c '"$@"; echo $? > "$RCFILE"' sh "$viewer" "$@" || xrc=$?
+  if [ -f "$rcfile" ]; then
+    vrc=$(cat "$rcfile")
+    [ "$xrc" -eq "$vrc" ] || echo "xvfb-run exited $xrc, the viewer $vrc: using the viewer's" >&2
+    return "$vrc"
+  fi
+  return "$xrc"
+}
 
 # -a: a free display number, so parallel ctest runs do not collide.
 x --screenshot "$outdir/out.png" --frames 5
