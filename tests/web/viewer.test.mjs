@@ -44,16 +44,28 @@ test('a click on the canvas opens a bundled instance and solves it', async () =>
   assert.equal(s.error, '');
 });
 
+// Focuses the canvas (a click that hits no widget), presses `key` and waits for `predicate`;
+// again up to 4 times if the state does not follow: on a loaded machine (a full parallel ctest
+// run) a key pressed right after the focusing click was once lost, and the 10 s wait ran out.
+async function pressUntil(key, predicate) {
+  for (let attempt = 1; ; ++attempt) {
+    await page.mouse.click(5, 400);
+    await page.keyboard.press(key);
+    try {
+      return await waitForState(page, predicate, 5000);
+    } catch (e) {
+      if (attempt === 4) throw e;
+      console.log(`key ${key}: no state change after attempt ${attempt}, pressing again`);
+    }
+  }
+}
+
 test('keys step the constraint tree', async () => {
   const before = (await page.evaluate(() => window.weecbsState())).run.selected_node;
-  await page.mouse.click(5, 400);  // focus the canvas without hitting a widget
-  await page.keyboard.press('Home');
-  let s = await waitForState(page, 's.run.selected_node === 0');
-  await page.keyboard.type('n');
-  s = await waitForState(page, 's.run.selected_node !== 0');
+  await pressUntil('Home', 's.run.selected_node === 0');
+  const s = await pressUntil('n', 's.run.selected_node !== 0');
   assert.notEqual(s.run.selected_node, 0);
-  await page.keyboard.press('Home');
-  await waitForState(page, 's.run.selected_node === 0');
+  await pressUntil('Home', 's.run.selected_node === 0');
   assert.ok(before >= 0);
 });
 
