@@ -45,9 +45,10 @@ inline size_t slot_of(uint64_t key) {
   const uint64_t x = ((t << 32) | (cell >> 3)) * 0x9E3779B97F4A7C15ull;
   return static_cast<size_t>(((x >> 32) << 3) + (cell & 7) + (key & 1));
 }
-inline uint64_t key_of(const LowLevelSearch::Node& n) {
-  return (static_cast<uint64_t>(n.t) << 33) | (static_cast<uint64_t>(n.cell) << 1) | n.wait_at_goal;
+inline uint64_t key_of(int t, int cell, unsigned wait_at_goal) {
+  return (static_cast<uint64_t>(t) << 33) | (static_cast<uint64_t>(cell) << 1) | wait_at_goal;
 }
+inline uint64_t key_of(const LowLevelSearch::Node& n) { return key_of(n.t, n.cell, n.wait_at_goal); }
 
 // FOCAL's order as one 128-bit comparison, without branches: in a heap the outcome is a coin
 // flip, so a mispredicted branch per comparison cost more than the comparison.
@@ -422,7 +423,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
     Node s{q.start, 0, 0, std::max<int>(htab[q.start], lower), 0, -1, 0, 0, 0, 0, 0};
     nodes_.push_back(s);
     bool ins;
-    find_or_insert(static_cast<uint64_t>(q.start) << 1, 0, ins);
+    find_or_insert(key_of(0, q.start, 0), 0, ins);
     f_min = s.g + s.h;
     enter_open(0, true);
     R.generated = 1;
@@ -518,14 +519,13 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
     const unsigned moves = moves_[cell] | (at_static ? 0u : 16u);  // bit 4: the wait, last
     {  // the successors' closed-table slots and h (cell - 1 .. cell + 1 share lines), loaded early
       const size_t mask = hash_size_ - 1;
-      const uint64_t layer = static_cast<uint64_t>(tt) << 33;
-      __builtin_prefetch(&hash_[slot_of(layer | (static_cast<uint64_t>(cell) << 1)) & mask]);
+      __builtin_prefetch(&hash_[slot_of(key_of(tt, cell, 0)) & mask]);
       if (moves & 1) {
-        __builtin_prefetch(&hash_[slot_of(layer | (static_cast<uint64_t>(cell + step_[0]) << 1)) & mask]);
+        __builtin_prefetch(&hash_[slot_of(key_of(tt, cell + step_[0], 0)) & mask]);
         __builtin_prefetch(&htab[cell + step_[0]]);
       }
       if (moves & 2) {
-        __builtin_prefetch(&hash_[slot_of(layer | (static_cast<uint64_t>(cell + step_[1]) << 1)) & mask]);
+        __builtin_prefetch(&hash_[slot_of(key_of(tt, cell + step_[1], 0)) & mask]);
         __builtin_prefetch(&htab[cell + step_[1]]);
       }
     }
@@ -544,7 +544,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
         if (count_target && next == goal && !wag && ng >= lower) nc += pt->agents_visiting_after(goal, tt);
       }
       const double nf = K.f_open(ng, nh);
-      const uint64_t key = (static_cast<uint64_t>(tt) << 33) | (static_cast<uint64_t>(next) << 1) | wag;
+      const uint64_t key = key_of(tt, next, wag);
       bool inserted;
       const int mi = find_or_insert(key, static_cast<int>(nodes_.size()), inserted);
       if (inserted) {
