@@ -7,6 +7,13 @@ seed) a setting's time is its runtime when solved, else its time limit (charged,
 stats.compare); the oracle's time is the least time over the fixed-r settings. The adaptive
 setting is the one whose solver row says r = adaptive; fixed settings are the others with a
 numeric r; "r = 5" is the setting with r = 5.
+
+A second, fairer yardstick: the per-map best fixed r, the one fixed setting with the least
+geometric mean time over all the instances of one map and agent count (what the paper's
+advice, "experiment with r to see what value works best for their problem instances", finds
+at best). The per-instance oracle takes the least of 8 runs whose times scatter with the
+tie-breaking seed alone (docs/solver.md, "Adaptive r": 1.1-6x between seeds at one r), so part
+of its lead over any single run is that scatter, not a better r.
 """
 import glob
 import math
@@ -65,6 +72,13 @@ def compare(rows):
     ratios_oracle, ratios_r5, wins, differ = [], [], 0, 0
     solved = {"adaptive": 0, "r = 5": 0, "oracle": 0}
     best_r = {}
+    # per (map, agents): the fixed setting with the least geometric mean time over its instances
+    groups = {}
+    for k, got in by.items():
+        if a_set in got:
+            groups.setdefault((k[0], k[2]), []).append({s: _time(got[s], limit) if s in got else limit for s in fixed})
+    map_best = {g: min(fixed, key=lambda s: (St.geomean([t[s] for t in ts]), fixed[s])) for g, ts in groups.items()}
+    ratios_map, map_best_r = [], {}
     for k, got in sorted(by.items()):
         if a_set not in got:
             continue
@@ -78,6 +92,9 @@ def compare(rows):
         solved["adaptive"] += St.is_solved(got[a_set])
         solved["oracle"] += any(St.is_solved(got.get(s)) for s in fixed)
         ratios_oracle.append(t_a / t_o)
+        mb = map_best[(k[0], k[2])]
+        ratios_map.append(t_a / t_fixed[mb])
+        map_best_r[(k[0], k[2])] = fixed[mb]
         if r5 is not None:
             t5 = t_fixed[r5]
             solved["r = 5"] += St.is_solved(got.get(r5))
@@ -89,7 +106,8 @@ def compare(rows):
     return {"n": n, "solved": solved, "differ": differ, "wins": wins / differ if differ else math.nan,
             "median_oracle": St.median(ratios_oracle), "geomean_oracle": St.geomean(ratios_oracle),
             "worst_r5": max(ratios_r5) if ratios_r5 else math.nan, "median_r5": St.median(ratios_r5),
-            "best_r": best_r, "adaptive": a_set}
+            "best_r": best_r, "adaptive": a_set, "median_map_best": St.median(ratios_map),
+            "map_best_r": map_best_r}
 
 
 def oracle_section(rows, name):
@@ -97,7 +115,8 @@ def oracle_section(rows, name):
     train, report = _indices(doc.get("train_scens")), _indices(doc.get("report_scens"))
     out = [f"Training scens: {sorted(train) or 'not named'}; report scens: {sorted(report) or 'all'}. "
            "Times: the solver's runtime (the bench runs ours on the CPU clock, `--clock cpu`), unsolved runs charged the time limit; "
-           "oracle = the best fixed r per instance.", ""]
+           "oracle = the best fixed r per instance; per-map best r = the fixed r with the least geometric mean time "
+           "over a map's instances at one agent count.", ""]
     body, maps_body = [], []
     for ax_key, arows in G.by(rows, lambda r: r["axes"]).items():
         for part, scens in (("report", report), ("train", train)):
@@ -109,22 +128,25 @@ def oracle_section(rows, name):
             goals = (c["wins"] >= 0.6, s["adaptive"] >= s["r = 5"], c["median_oracle"] <= 1.25, c["worst_r5"] <= 2.0)
             body.append([ax_key.replace(";", ", ") or "-", part, c["n"], f"{c['differ']}: {F.pct(c['wins'])}",
                          f"{s['adaptive']} / {s['r = 5']} / {s['oracle']}", F.num(c["median_oracle"]),
-                         F.num(c["geomean_oracle"]), F.num(c["median_r5"]), F.num(c["worst_r5"]),
+                         F.num(c["geomean_oracle"]), F.num(c["median_map_best"]), F.num(c["median_r5"]), F.num(c["worst_r5"]),
                          ", ".join(f"{F.num(r)}: {n}" for r, n in sorted(c["best_r"].items())),
                          "yes" if part == "report" and all(goals) else ("no" if part == "report" else "-")])
             if part == "report":
                 for m in G.maps_in_order(sel):
                     cm = compare([r for r in sel if G.map_name(r) == m])
                     if cm:
+                        mb = ", ".join(f"{a}: {F.num(r)}" for (_, a), r in sorted(cm["map_best_r"].items()))
                         maps_body.append([ax_key.replace(";", ", ") or "-", m, cm["n"], F.pct(cm["wins"]), F.num(cm["median_oracle"]),
+                                          F.num(cm["median_map_best"]), mb,
                                           F.num(cm["worst_r5"]), f"{cm['solved']['adaptive']} / {cm['solved']['r = 5']}"])
     if not body:
         return ["No adaptive and fixed-r rows to compare.", ""]
     out.append(F.table(["axes", "scens", "instances", "adaptive beats r = 5 (of those differing > 5%)",
                         "solved adaptive / r = 5 / oracle", "median adaptive / oracle", "geo mean adaptive / oracle",
-                        "median adaptive / r = 5", "worst adaptive / r = 5", "oracle's r (instances)",
+                        "median adaptive / per-map best r", "median adaptive / r = 5", "worst adaptive / r = 5", "oracle's r (instances)",
                         "goals met (>= 60%, solved >=, <= 1.25, <= 2)"], body))
     out += ["", "Per map (report scens):", "",
-            F.table(["axes", "map", "instances", "beats r = 5", "median adaptive / oracle", "worst adaptive / r = 5",
+            F.table(["axes", "map", "instances", "beats r = 5", "median adaptive / oracle", "median adaptive / per-map best r",
+                     "per-map best r (agents: r)", "worst adaptive / r = 5",
                      "solved adaptive / r = 5"], maps_body), ""]
     return out

@@ -32,9 +32,9 @@ namespace weecbs {
 
 class AdaptiveR {
  public:
-  static constexpr int kArms = 8;
-  static constexpr double kLadder[kArms] = {1, 2, 3, 5, 8, 16, 32, std::numeric_limits<double>::infinity()};
-  static constexpr int kStartArm = 3;       // r = 5, the paper's default
+  static constexpr int kArms = 9;
+  static constexpr double kLadder[kArms] = {1, 2, 3, 4, 5, 8, 16, 32, std::numeric_limits<double>::infinity()};
+  static constexpr int kStartArm = 4;       // r = 5, the paper's default
   static constexpr int kWarmup = 8;         // CT expansions before the first probe
   static constexpr int kExplorePeriod = 8;  // then every 8th call tries a neighbour
   static constexpr int kSamples = 8;        // a neighbour's samples before it is judged

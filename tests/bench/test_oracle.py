@@ -38,6 +38,10 @@ class Oracle(unittest.TestCase):
         self.assertAlmostEqual(c["median_oracle"], (1.02 + 1.5) / 2)
         self.assertAlmostEqual(c["worst_r5"], 10.0)
         self.assertEqual(c["best_r"], {1.0: 1, 5.0: 3})  # ties go to the smaller r
+        # per-map best r: geometric means r1 200^(1/4), r5 6^(1/4), rinf 48^(1/4) -> r5;
+        # adaptive / r5 = 0.8, 0.5, 1.02, 10 -> median 0.91
+        self.assertEqual(c["map_best_r"], {("m.map", 10): 5.0})
+        self.assertAlmostEqual(c["median_map_best"], (0.8 + 1.02) / 2)
 
     def test_no_adaptive_rows(self):
         self.assertIsNone(oracle.compare([r for r in ROWS if r["r"] != "adaptive"]))

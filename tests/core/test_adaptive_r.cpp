@@ -49,13 +49,24 @@ TEST_CASE("adaptive r: the flag parses, prints back and rejects bad values", "[a
   CHECK_THROWS_AS(parse_solver_flags({"--r"}), UsageError);
 }
 
+namespace {
+int arm_of(double r) {  // the ladder index of r
+  for (int i = 0; i < AdaptiveR::kArms; ++i)
+    if (AdaptiveR::r_of(i) == r) return i;
+  FAIL("r = " << r << " is not on the ladder");
+  return -1;
+}
+}  // namespace
+
 TEST_CASE("adaptive r: the rule starts at r = 5, holds it at the root, probes neighbours and walks to the cheaper r",
           "[adaptive]") {
   // Conflicts cost about 300 nodes each (300 LL nodes per conflict net resolved). Calls cost
-  // 400 nodes and leave 2 conflicts below r = 8 (arm 4), 100 nodes and 1 conflict at r = 8,
+  // 400 nodes and leave 2 conflicts below r = 8, 100 nodes and 1 conflict at r = 8,
   // 800 nodes and 0 conflicts above it: priced, 1000, 400 and 800. The walk must climb to
   // r = 8 and stay.
   REQUIRE(AdaptiveR::r_of(AdaptiveR::kStartArm) == 5);
+  const int a8 = arm_of(8);
+  REQUIRE(a8 == AdaptiveR::kStartArm + 1);
   AdaptiveR a;
   std::vector<int> picks;
   const int root = 50;
@@ -70,14 +81,14 @@ TEST_CASE("adaptive r: the rule starts at r = 5, holds it at the root, probes ne
     picks.push_back(arm);
     REQUIRE(arm >= 0);
     REQUIRE(arm < AdaptiveR::kArms);
-    a.observe(arm, arm == 4 ? 100 : arm < 4 ? 400 : 800, arm == 4 ? 1 : arm < 4 ? 2 : 0, 9);
+    a.observe(arm, arm == a8 ? 100 : arm < a8 ? 400 : 800, arm == a8 ? 1 : arm < a8 ? 2 : 0, 9);
   }
   for (int i = 0; i < root + 2 * AdaptiveR::kWarmup; ++i) REQUIRE(picks[i] == AdaptiveR::kStartArm);  // no probes yet
-  CHECK(a.best() == 4);
+  CHECK(a.best() == a8);
   CHECK(a.moves() == 1);
   CHECK(a.conflict_price() == Approx(300.0 * 399 / 399));
   int greedy = 0, probes = 0;
-  for (size_t i = 250; i < picks.size(); ++i) (picks[i] == 4 ? greedy : probes)++;
+  for (size_t i = 250; i < picks.size(); ++i) (picks[i] == a8 ? greedy : probes)++;
   CHECK(probes == 200 / AdaptiveR::kExplorePeriod);  // one call in kExplorePeriod probes
   CHECK(greedy == 200 - probes);
 }
@@ -85,6 +96,7 @@ TEST_CASE("adaptive r: the rule starts at r = 5, holds it at the root, probes ne
 TEST_CASE("adaptive r: a conflict's price holds the cascade (net conflicts resolved)", "[adaptive]") {
   // The same calls as above, but the search resolves conflicts slowly (one per 20 expansions'
   // worth of nodes): conflicts are dear, and the walk climbs to r = 16 (no conflicts).
+  const int a8 = arm_of(8);
   AdaptiveR a;
   for (int call = 0; call < 600; ++call) {
     AdaptiveR::Work w;
@@ -93,10 +105,10 @@ TEST_CASE("adaptive r: a conflict's price holds the cascade (net conflicts resol
     w.root_conflicts = 400;
     w.fewest_conflicts = 400 - call / 20;
     const int arm = a.choose(w);
-    a.observe(arm, arm == 4 ? 100 : arm < 4 ? 400 : 800, arm == 4 ? 1 : arm < 4 ? 2 : 0, 9);
+    a.observe(arm, arm == a8 ? 100 : arm < a8 ? 400 : 800, arm == a8 ? 1 : arm < a8 ? 2 : 0, 9);
   }
   CHECK(a.conflict_price() > 1000);
-  CHECK(a.best() == 5);
+  CHECK(a.best() == arm_of(16));
 }
 
 TEST_CASE("adaptive r: the w_so bound and valid solutions, ECBS and EECBS", "[adaptive][bench]") {
