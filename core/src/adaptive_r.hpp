@@ -53,6 +53,14 @@ class AdaptiveR {
   void observe(int arm, uint64_t expanded, int conflicts, int dist);
 
   static double r_of(int arm) { return kLadder[arm]; }
+  // The w_h the searches run with, from the user's w_h and w_so: the user's at w_so >= 2,
+  // towards 1 below, 1 + (w_h - 1) * (w_so - 1)^2 (w_so 1.5: 2.75 for w_h 8; 1.1: 1.07). A
+  // greedy FOCAL spends the suboptimality budget on the paths' cost, and at low w_so EECBS's
+  // high level then finds no CT node within w_so * LB (docs/solver.md, "Adaptive r").
+  static double w_h_for(double w_h, double w_so) {
+    const double x = w_so >= 2 ? 1.0 : (w_so - 1) * (w_so - 1);
+    return 1 + (w_h - 1) * x;
+  }
   int best() const { return best_; }
   int moves() const { return moves_; }
   double conflict_price() const { return lambda_; }

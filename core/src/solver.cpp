@@ -340,6 +340,7 @@ bool Search::plan(int agent, int node_id, bool soft, PathDelta& out) {
     arm = adaptive_r_.choose(adaptive_work_);
     chosen = opt_.policy;
     chosen.r = AdaptiveR::r_of(arm);
+    chosen.w_h = AdaptiveR::w_h_for(opt_.policy.w_h, opt_.policy.w_so);
     policy = &chosen;
   }
   if (obs_) obs_->ll_begin(LLBegin{sid, node_id, agent, ct_.size(), policy});

@@ -84,7 +84,7 @@ void TraceData::mark_solution(int node, Queue q) {
   solution_node = node;
 }
 
-TraceSearch& TraceData::begin_search(int id, int node, int agent, int num_constraints, double r) {
+TraceSearch& TraceData::begin_search(int id, int node, int agent, int num_constraints, double r, double w_h) {
   if (static_cast<int>(searches.size()) <= id) searches.resize(static_cast<size_t>(id) + 1);
   TraceSearch& s = searches[id];
   s = TraceSearch{};
@@ -93,6 +93,7 @@ TraceSearch& TraceData::begin_search(int id, int node, int agent, int num_constr
   s.agent = agent;
   s.num_constraints = num_constraints;
   s.r = r;
+  s.w_h = w_h;
   s.pop_begin = pops.size();
   if (node >= 0) node_slot(node).searches.push_back(id);
   return s;

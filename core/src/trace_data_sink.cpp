@@ -40,7 +40,7 @@ class DataSink : public TraceSink {
   void solution(const CTNode& n, Queue q, double) override { d_.mark_solution(n.id, q); }
   void bypass(const CTNode&) override {}
   void search_begin(const LLBegin& b, double) override {
-    cur_ = d_.begin_search(b.search_id, b.ct_node, b.agent, b.num_constraints, b.r()).id;
+    cur_ = d_.begin_search(b.search_id, b.ct_node, b.agent, b.num_constraints, b.r(), b.w_h()).id;
   }
   void pop(const LLPop& p) override {
     d_.pops.push(p.cell, p.t, p.g, p.h, p.c, p.f_open, p.f_focal, p.open_size, p.focal_size, p.f_best);

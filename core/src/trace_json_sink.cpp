@@ -47,7 +47,7 @@ class JsonSink : public TraceSink {
   void solution(const CTNode& n, Queue q, double t_us) override { w_->solution(n.id, q, t_us); }
   void bypass(const CTNode& b) override { w_->bypass(b.id, b.parent); }
   void search_begin(const LLBegin& b, double t_us) override {
-    w_->search_begin(b.search_id, b.ct_node, b.agent, b.num_constraints, b.r(), t_us);
+    w_->search_begin(b.search_id, b.ct_node, b.agent, b.num_constraints, b.r(), b.w_h(), t_us);
     t_begin_ = t_us;
   }
   void pop(const LLPop& p) override {
@@ -95,7 +95,7 @@ void write_trace(const TraceData& d, std::ostream& out) {
     if (n.is_bypass) w.bypass(n.id, n.parent);
   }
   for (const TraceSearch& s : d.searches) {
-    w.search_begin(s.id, s.node, s.agent, s.num_constraints, s.r, 0);
+    w.search_begin(s.id, s.node, s.agent, s.num_constraints, s.r, s.w_h, 0);
     const PopColumns& p = d.pops;
     const size_t begin = static_cast<size_t>(s.pop_begin), end = begin + static_cast<size_t>(s.pop_count);
     for (size_t i = begin; i < end; ++i)

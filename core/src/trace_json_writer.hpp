@@ -39,7 +39,8 @@ class TraceJsonWriter {
   void expand(int node, int order, Queue q, const Conflict& split, double t_us);
   void solution(int node, Queue q, double t_us);
   void bypass(int node, int of);
-  void search_begin(int id, int node, int agent, int constraints, double r, double t_us);  // r: NaN to leave it out
+  // r, w_h: NaN to leave them out
+  void search_begin(int id, int node, int agent, int constraints, double r, double w_h, double t_us);
   void pop(int32_t cell, int32_t t, int32_t g, int32_t h, int32_t c, double f_open, double f_focal, uint32_t open,
            uint32_t focal, double f_best);
   void search_end(bool found, bool aborted, int lb, int conflicts, uint64_t expanded, uint64_t generated,

@@ -104,7 +104,7 @@ bad "cannot write the stats file: folder $tmp/nope does not exist" -m "$M" -a "$
 "$weecbs" -m "$src/maps/corridor-swap.map" -a "$src/maps/corridor-swap.scen" -k 2 --quiet --trace "$tmp/good.json" >/dev/null
 expect 0 "" trace-info "$tmp/good.json"
 grep -q "^result: solved cost=15" "$tmp/out" || { echo "FAIL: trace-info output"; cat "$tmp/out"; fails=$((fails + 1)); }
-sed 's/"version":"1.1"/"version":"2.0"/' "$tmp/good.json" >"$tmp/v2.json"
+sed 's/"version":"1\.[0-9]*"/"version":"2.0"/' "$tmp/good.json" >"$tmp/v2.json"
 head -c 2000 "$tmp/good.json" >"$tmp/cut.json"
 grep -v '"result"' "$tmp/good.json" | sed '$ s/,$//' >"$tmp/noresult.json"
 echo '}' >>"$tmp/noresult.json"

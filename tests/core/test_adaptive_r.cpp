@@ -1,6 +1,6 @@
 // --r adaptive (core/src/adaptive_r.hpp): the flag's parse, the w_so bound and validity on
 // benchmark and brute-forced tiny instances (ECBS and EECBS), determinism, the rule's own
-// choices, and the r of every search in the trace.
+// choices, the w_h it picks from w_so, and the r and w_h of every search in the trace.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -220,6 +220,9 @@ TEST_CASE("adaptive r: the trace records each search's r, file and live, and rou
   for (size_t i = 0; i < file.searches.size(); ++i) {
     REQUIRE(file.searches[i].r == live.searches[i].r);
     REQUIRE(again.searches[i].r == live.searches[i].r);
+    REQUIRE(live.searches[i].w_h == 8);  // w_so 2: the user's w_h
+    REQUIRE(file.searches[i].w_h == 8);
+    REQUIRE(again.searches[i].w_h == 8);
   }
   // a fixed-r wf run records that r on every search; focal runs record none
   TraceData fixed, focal;
@@ -231,6 +234,26 @@ TEST_CASE("adaptive r: the trace records each search's r, file and live, and rou
     s.solve();
     rec.end(s);
   }
-  for (const TraceSearch& s : fixed.searches) REQUIRE(s.r == 5);
-  for (const TraceSearch& s : focal.searches) REQUIRE(std::isnan(s.r));
+  for (const TraceSearch& s : fixed.searches) REQUIRE((s.r == 5 && s.w_h == 8));
+  for (const TraceSearch& s : focal.searches) REQUIRE((std::isnan(s.r) && std::isnan(s.w_h)));
+}
+
+TEST_CASE("adaptive r: w_h is the user's from w_so 2 on and falls towards 1 below; searches run with it",
+          "[adaptive][trace]") {
+  CHECK(AdaptiveR::w_h_for(8, 2) == 8);
+  CHECK(AdaptiveR::w_h_for(8, 4) == 8);
+  CHECK(AdaptiveR::w_h_for(8, 1.5) == Approx(2.75));
+  CHECK(AdaptiveR::w_h_for(8, 1.1) == Approx(1.07));
+  CHECK(AdaptiveR::w_h_for(8, 1) == 1);
+  CHECK(AdaptiveR::w_h_for(1, 1.5) == 1);
+  Instance inst = load_instance(testing::bench_map("random-32-32-20"), testing::bench_scen("random-32-32-20", 1), 60);
+  TraceData d;
+  TraceRecorder rec(TraceOptions{}, make_data_sink(d));
+  Solver s(inst, adaptive(HighLevel::EECBS, 1.5), &rec);
+  rec.begin(s);
+  s.solve();
+  rec.end(s);
+  REQUIRE(s.stats().status == Status::Solved);
+  REQUIRE(static_cast<int64_t>(d.searches.size()) == s.stats().ll_calls);
+  for (const TraceSearch& x : d.searches) REQUIRE(x.w_h == Approx(2.75));
 }

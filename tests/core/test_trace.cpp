@@ -206,7 +206,7 @@ TEST_CASE("trace: malformed and truncated traces give clear errors", "[trace][ba
   CHECK_THAT(read_error("\x01\x02garbage"), Contains("malformed JSON"));
   CHECK_THAT(read_error("[1,2,3]"), Contains("not a weecbs trace"));
   std::string v2 = good;
-  v2.replace(v2.find("\"version\":\"1.1\""), 15, "\"version\":\"2.0\"");
+  v2.replace(v2.find("\"version\":\"1."), 15, "\"version\":\"2.0\"");
   CHECK_THAT(read_error(v2), Contains("version 2.0 is not supported"));
   std::string fmt = good;
   fmt.replace(fmt.find("weecbs-trace"), 12, "other-format");

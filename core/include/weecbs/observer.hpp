@@ -28,6 +28,10 @@ struct LLBegin {
   double r() const {
     return policy && policy->kind == LowLevelKind::WF ? policy->r : std::numeric_limits<double>::quiet_NaN();
   }
+  // The wf w_h the search runs with (with --r adaptive below w_so 2, the rule's); NaN otherwise.
+  double w_h() const {
+    return policy && policy->kind == LowLevelKind::WF ? policy->w_h : std::numeric_limits<double>::quiet_NaN();
+  }
 };
 
 struct LLPop {

@@ -21,7 +21,7 @@
 namespace weecbs {
 
 constexpr int kTraceMajor = 1;
-constexpr int kTraceMinor = 1;  // 1.1: a search's "r", params' "r_adaptive"
+constexpr int kTraceMinor = 2;  // 1.1: a search's "r", params' "r_adaptive"; 1.2: a search's "w_h"
 constexpr const char* kTraceFormat = "weecbs-trace";
 
 struct TracePath {
@@ -62,7 +62,8 @@ struct TraceSearch {
   int32_t node = -1;
   int32_t agent = 0;
   int32_t num_constraints = 0;
-  double r = std::numeric_limits<double>::quiet_NaN();  // wf's r this search ran with (NaN: not recorded)
+  double r = std::numeric_limits<double>::quiet_NaN();    // wf's r this search ran with (NaN: not recorded)
+  double w_h = std::numeric_limits<double>::quiet_NaN();  // wf's w_h this search ran with (NaN: not recorded)
   bool found = false;
   bool aborted = false;
   int32_t lb = 0;
@@ -134,7 +135,8 @@ class TraceData {
   void mark_expanded(int node, int order, Queue q, const Conflict* split);
   void mark_solution(int node, Queue q);
   TraceSearch& begin_search(int id, int node, int agent, int num_constraints,
-                            double r = std::numeric_limits<double>::quiet_NaN());  // r: NaN unless wf
+                            double r = std::numeric_limits<double>::quiet_NaN(),     // r, w_h: NaN unless wf
+                            double w_h = std::numeric_limits<double>::quiet_NaN());
 
   // --- queries the viewer needs ---
   std::span<const int32_t> path_cells(const TracePath& p) const { return {cells.data() + p.begin, p.size}; }
