@@ -6,7 +6,9 @@ and `report_scens` (reported; the goals are judged here only). Per instance (map
 seed) a setting's time is its runtime when solved, else its time limit (charged, as in
 stats.compare); the oracle's time is the least time over the fixed-r settings. The adaptive
 setting is the one whose solver row says r = adaptive; fixed settings are the others with a
-numeric r; "r = 5" is the setting with r = 5.
+numeric r; "r = 5" is the setting with r = 5. With measure="ll" the same comparisons use the
+low-level nodes expanded instead of the time (deterministic, so free of the machine's noise;
+an unsolved run counts as infinitely many).
 
 A second, fairer yardstick: the per-map best fixed r, the one fixed setting with the least
 geometric mean time over all the instances of one map and agent count (what the paper's
@@ -47,12 +49,17 @@ def _time(row, limit):
     return St.runtime(row) if St.is_solved(row) else limit
 
 
+def _ll(row, limit):
+    return float(row["ll_expanded"]) if St.is_solved(row) else math.inf
+
+
 def _key(r):
     return (r["map"], r["scen_index"], int(r["agents"]), r["seed"])
 
 
-def compare(rows):
-    """Statistics of the adaptive setting in `rows` (one axes key) against r = 5 and the oracle."""
+def compare(rows, measure="time"):
+    """Statistics of the adaptive setting in `rows` (one axes key) against r = 5 and the oracle,
+    by time (measure="time") or by LL nodes expanded (measure="ll")."""
     adaptive = sorted({r["setting"] for r in rows if r["r"] == "adaptive"})
     fixed = {}
     for r in rows:
@@ -68,7 +75,8 @@ def compare(rows):
     by = {}
     for r in rows:
         by.setdefault(_key(r), {})[r["setting"]] = r
-    limit = max(float(r["time_limit"]) for r in rows)
+    _val = _ll if measure == "ll" else _time
+    limit = math.inf if measure == "ll" else max(float(r["time_limit"]) for r in rows)
     ratios_oracle, ratios_r5, wins, differ = [], [], 0, 0
     solved = {"adaptive": 0, "r = 5": 0, "oracle": 0}
     best_r = {}
@@ -76,14 +84,14 @@ def compare(rows):
     groups = {}
     for k, got in by.items():
         if a_set in got:
-            groups.setdefault((k[0], k[2]), []).append({s: _time(got[s], limit) if s in got else limit for s in fixed})
+            groups.setdefault((k[0], k[2]), []).append({s: _val(got[s], limit) if s in got else limit for s in fixed})
     map_best = {g: min(fixed, key=lambda s: (St.geomean([t[s] for t in ts]), fixed[s])) for g, ts in groups.items()}
     ratios_map, map_best_r = [], {}
     for k, got in sorted(by.items()):
         if a_set not in got:
             continue
-        t_a = _time(got[a_set], limit)
-        t_fixed = {s: _time(got[s], limit) if s in got else limit for s in fixed}
+        t_a = _val(got[a_set], limit)
+        t_fixed = {s: _val(got[s], limit) if s in got else limit for s in fixed}
         best = min(t_fixed, key=lambda s: (t_fixed[s], fixed[s]))
         t_o = t_fixed[best]
         if t_o >= limit and t_a >= limit:
@@ -116,21 +124,27 @@ def oracle_section(rows, name):
     out = [f"Training scens: {sorted(train) or 'not named'}; report scens: {sorted(report) or 'all'}. "
            "Times: the solver's runtime (the bench runs ours on the CPU clock, `--clock cpu`), unsolved runs charged the time limit; "
            "oracle = the best fixed r per instance; per-map best r = the fixed r with the least geometric mean time "
-           "over a map's instances at one agent count.", ""]
+           "over a map's instances at one agent count. The LL-nodes rows compare the low-level nodes expanded "
+           "instead (deterministic: free of the machine's noise; unsolved = infinitely many); the goals are judged on runtime.", ""]
     body, maps_body = [], []
     for ax_key, arows in G.by(rows, lambda r: r["axes"]).items():
         for part, scens in (("report", report), ("train", train)):
             sel = [r for r in arows if (int(r["scen_index"]) in scens) or (part == "report" and not scens)]
-            c = compare(sel) if sel else None
-            if not c:
+            for measure in ("time", "ll"):
+                c = compare(sel, measure) if sel else None
+                if not c:
+                    continue
+                s = c["solved"]
+                goals = (c["wins"] >= 0.6, s["adaptive"] >= s["r = 5"], c["median_oracle"] <= 1.25, c["worst_r5"] <= 2.0)
+                judged = part == "report" and measure == "time"  # the issue's goals are on runtime
+                body.append([ax_key.replace(";", ", ") or "-", part, "runtime" if measure == "time" else "LL nodes",
+                             c["n"], f"{c['differ']}: {F.pct(c['wins'])}",
+                             f"{s['adaptive']} / {s['r = 5']} / {s['oracle']}", F.num(c["median_oracle"]),
+                             F.num(c["geomean_oracle"]), F.num(c["median_map_best"]), F.num(c["median_r5"]),
+                             F.num(c["worst_r5"]), ", ".join(f"{F.num(r)}: {n}" for r, n in sorted(c["best_r"].items())),
+                             ("yes" if all(goals) else "no") if judged else "-"])
+            if not sel or not compare(sel):
                 continue
-            s = c["solved"]
-            goals = (c["wins"] >= 0.6, s["adaptive"] >= s["r = 5"], c["median_oracle"] <= 1.25, c["worst_r5"] <= 2.0)
-            body.append([ax_key.replace(";", ", ") or "-", part, c["n"], f"{c['differ']}: {F.pct(c['wins'])}",
-                         f"{s['adaptive']} / {s['r = 5']} / {s['oracle']}", F.num(c["median_oracle"]),
-                         F.num(c["geomean_oracle"]), F.num(c["median_map_best"]), F.num(c["median_r5"]), F.num(c["worst_r5"]),
-                         ", ".join(f"{F.num(r)}: {n}" for r, n in sorted(c["best_r"].items())),
-                         "yes" if part == "report" and all(goals) else ("no" if part == "report" else "-")])
             if part == "report":
                 for m in G.maps_in_order(sel):
                     cm = compare([r for r in sel if G.map_name(r) == m])
@@ -141,7 +155,7 @@ def oracle_section(rows, name):
                                           F.num(cm["worst_r5"]), f"{cm['solved']['adaptive']} / {cm['solved']['r = 5']}"])
     if not body:
         return ["No adaptive and fixed-r rows to compare.", ""]
-    out.append(F.table(["axes", "scens", "instances", "adaptive beats r = 5 (of those differing > 5%)",
+    out.append(F.table(["axes", "scens", "measure", "instances", "adaptive beats r = 5 (of those differing > 5%)",
                         "solved adaptive / r = 5 / oracle", "median adaptive / oracle", "geo mean adaptive / oracle",
                         "median adaptive / per-map best r", "median adaptive / r = 5", "worst adaptive / r = 5", "oracle's r (instances)",
                         "goals met (>= 60%, solved >=, <= 1.25, <= 2)"], body))

@@ -145,7 +145,8 @@ def grid_cells(rows):
     """Fig 4: (r, w_h) grids of the WF settings' median speedup per map (and axis values, when
     the sweep has several), or None when they do not form a grid (some r at two w_h values and
     some w_h at two r values). Returns (cells, r values, w_h values)."""
-    meth = [r for r in rows if r["is_baseline"] != "1" and r.get("baseline") and r["low_level"] == "wf"]
+    meth = [r for r in rows if r["is_baseline"] != "1" and r.get("baseline") and r["low_level"] == "wf"
+            and r["r"] != "adaptive"]  # --r adaptive is no point of the grid
     rs, whs = _floats(meth, "r"), _floats(meth, "wh")
     pairs = {(float(r["r"]), float(r["wh"])) for r in meth}
     if not (any(sum(p[0] == r for p in pairs) > 1 for r in rs) and any(sum(p[1] == w for p in pairs) > 1 for w in whs)):

@@ -3,7 +3,7 @@ import math
 import unittest
 
 import helpers as H  # noqa: F401  (puts bench/ on sys.path)
-from weebench import columns, oracle
+from weebench import columns, oracle, report
 
 
 def row(setting, r, scen, status, runtime, agents=10):
@@ -42,6 +42,20 @@ class Oracle(unittest.TestCase):
         # adaptive / r5 = 0.8, 0.5, 1.02, 10 -> median 0.91
         self.assertEqual(c["map_best_r"], {("m.map", 10): 5.0})
         self.assertAlmostEqual(c["median_map_best"], (0.8 + 1.02) / 2)
+
+    def test_by_ll_nodes(self):
+        # LL nodes = 1000 x the runtimes; an unsolved run counts as infinitely many nodes
+        rows = [dict(r, ll_expanded=str(float(r["runtime_s"]) * 1000)) for r in ROWS]
+        c = oracle.compare(rows, "ll")
+        self.assertEqual(c["n"], 4)
+        self.assertAlmostEqual(c["median_oracle"], (1.02 + 1.5) / 2)
+        self.assertEqual(c["worst_r5"], math.inf)
+        self.assertEqual(c["solved"], {"adaptive": 3, "r = 5": 4, "oracle": 4})
+
+    def test_grid_skips_adaptive(self):
+        # Fig 4's (r, w_h) grid reads r as a number: an adaptive row is no point of it
+        rows = [dict(r, baseline="EECBS", low_level="wf", wh="8", is_baseline="0") for r in ROWS]
+        self.assertIsNone(report.grid_cells(rows))  # r at one w_h only: no grid, and no ValueError
 
     def test_no_adaptive_rows(self):
         self.assertIsNone(oracle.compare([r for r in ROWS if r["r"] != "adaptive"]))
