@@ -202,3 +202,18 @@ TEST_CASE("work: the timeline is chronological and the series add up", "[replay]
   for (float x : w.lb) CHECK(x <= static_cast<float>(d.result.stats.cost));
   CHECK(w.lb.back() <= static_cast<float>(d.result.stats.lb) + 0.5f);
 }
+
+TEST_CASE("work: with --r adaptive each call's r and w_h are plotted (w_h from w_so below 2)", "[replay][adaptive]") {
+  auto run = fixtures::solve("gen-random-32x32", "--high-level eecbs --low-level wf --r adaptive --wh 8 -w 1.5", 60);
+  REQUIRE(run);
+  const WorkSeries& w = run->work_series();
+  REQUIRE(w.built);
+  const size_t n = run->data->searches.size();
+  REQUIRE(n > 0);
+  REQUIRE(w.r_per_call.size() == n);
+  REQUIRE(w.wh_per_call.size() == n);
+  for (size_t s = 0; s < n; ++s) {
+    CHECK(w.r_per_call[s] > 0);
+    CHECK(w.wh_per_call[s] == Approx(2.75));  // 1 + (8 - 1) * (1.5 - 1)^2
+  }
+}

@@ -77,6 +77,7 @@ void build_work(const Run& run, WorkSeries& w) {
   }
   w.root_pops = pops_in_phase[0];
   w.r_per_call.clear();
+  w.wh_per_call.clear();
   w.ct_per_call.assign(ns, 0);
   bool any_r = false;
   for (int s = 0; s < ns; ++s) {
@@ -85,9 +86,11 @@ void build_work(const Run& run, WorkSeries& w) {
   }
   if (any_r) {
     w.r_per_call.assign(ns, 0);
+    w.wh_per_call.assign(ns, 0);
     for (int s = 0; s < ns; ++s) {
-      const double r = d.searches[s].r;
+      const double r = d.searches[s].r, wh = d.searches[s].w_h;
       w.r_per_call[s] = std::isnan(r) ? 0.0f : std::isinf(r) ? WorkSeries::kRInf : static_cast<float>(r);
+      w.wh_per_call[s] = std::isnan(wh) ? 0.0f : static_cast<float>(wh);
     }
   }
 

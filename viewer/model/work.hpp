@@ -40,6 +40,7 @@ struct WorkSeries {
   std::vector<float> pops_per_call;        // pops (expanded) of each search
   std::vector<float> open_end, focal_end;  // OPEN and FOCAL sizes at its last recorded pop
   std::vector<float> r_per_call;           // wf's r of each search (inf as kRInf); empty when no search recorded one
+  std::vector<float> wh_per_call;          // wf's w_h of each search (0: not recorded); empty when r_per_call is
   std::vector<float> ct_per_call;          // CT expansions made before each search
   static constexpr float kRInf = 64;
   int64_t total_pops = 0, root_pops = 0;

@@ -125,11 +125,14 @@ void draw_work_view(Run& run) {
   plot_row(
       run, cell,
       {.id = "##r_per_call",
-       .title = "r of each low-level call (--r adaptive; inf at 64)",
+       .title = "r and w_h of each low-level call (--r adaptive; r = inf at 64)",
        .by_search = true,
        .y_scale = Scale::Log,
        .probe_name = "work_r_plot"},
-      [&](Plot& p) { p.points("r", series(w.r_per_call), IM_COL32(240, 200, 60, 255)); },
+      [&](Plot& p) {
+        p.points("r", series(w.r_per_call), IM_COL32(240, 200, 60, 255));
+        p.points("w_h", series(w.wh_per_call), IM_COL32(120, 200, 255, 255));
+      },
       {.id = "##ct_per_call", .title = "CT expansions before each low-level call", .by_search = true},
       [&](Plot& p) { p.line("CT expansions", series(w.ct_per_call), IM_COL32(170, 120, 255, 255), 2); });
 }
