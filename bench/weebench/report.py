@@ -282,6 +282,17 @@ def progress_note(name, rows):
             "has not done.", ""]
 
 
+def _parse_capped(S, doc):
+    """The sweep with its agent counts capped at what the scens hold (as `bench run` sees it, so a
+    chain the runner finished at the scens' last count is not reported open); without the data,
+    uncapped."""
+    from . import paths
+    try:
+        return S.parse(doc, paths.default_data(), check_files=True)
+    except (OSError, ValueError):
+        return S.parse(doc, None, check_files=False)
+
+
 def sweep_titles():
     """Titles of the sweeps shipped in bench/sweeps (the run CSV carries only their names); also
     records each one's setting order in G.ORDER and the parsed sweep in SWEEPS."""
@@ -293,7 +304,7 @@ def sweep_titles():
         try:
             doc = S.load_file(f)
             out[str(doc["name"])] = str(doc.get("title", doc["name"]))
-            sw = S.parse(doc, None, check_files=False)
+            sw = _parse_capped(S, doc)
             G.ORDER[sw.name] = list(dict.fromkeys(c.setting.label for c in sw.chains))
             SWEEPS[sw.name] = sw
         except (OSError, ValueError, KeyError):
