@@ -238,7 +238,7 @@ TEST_CASE("adaptive r: the trace records each search's r, file and live, and rou
   for (const TraceSearch& s : focal.searches) REQUIRE((std::isnan(s.r) && std::isnan(s.w_h)));
 }
 
-TEST_CASE("adaptive r: w_h is the user's from w_so 2 on and falls towards 1 below; searches run with it",
+TEST_CASE("adaptive r: w_h is the user's from w_so 2 on and falls towards 1 below, and searches run with it",
           "[adaptive][trace]") {
   CHECK(AdaptiveR::w_h_for(8, 2) == 8);
   CHECK(AdaptiveR::w_h_for(8, 4) == 8);
