@@ -130,10 +130,12 @@ def oracle_section(rows, name):
     for ax_key, arows in G.by(rows, lambda r: r["axes"]).items():
         for part, scens in (("report", report), ("train", train)):
             sel = [r for r in arows if (int(r["scen_index"]) in scens) or (part == "report" and not scens)]
+            found = False
             for measure in ("time", "ll"):
                 c = compare(sel, measure) if sel else None
                 if not c:
                     continue
+                found = True
                 s = c["solved"]
                 goals = (c["wins"] >= 0.6, s["adaptive"] >= s["r = 5"], c["median_oracle"] <= 1.25, c["worst_r5"] <= 2.0)
                 judged = part == "report" and measure == "time"  # the goals are on runtime
@@ -143,7 +145,7 @@ def oracle_section(rows, name):
                              F.num(c["geomean_oracle"]), F.num(c["median_map_best"]), F.num(c["median_r5"]),
                              F.num(c["worst_r5"]), ", ".join(f"{F.num(r)}: {n}" for r, n in sorted(c["best_r"].items())),
                              ("yes" if all(goals) else "no") if judged else "-"])
-            if not sel or not compare(sel):
+            if not found:
                 continue
             if part == "report":
                 for m in G.maps_in_order(sel):
