@@ -3,8 +3,10 @@
 #include "model/describe.hpp"
 #include "model/solver_flags.hpp"
 #include "views/palette.hpp"
+#include "views/plot.hpp"
 #include "views/widgets.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -60,11 +62,29 @@ void draw_stats(Run& run) {
     row("high level", "%s", to_string(o.high_level));
     row("low level", "%s", to_string(o.policy.kind));
     row("w_so", "%g", o.policy.w_so);
-    row("w_h", "%g", o.policy.w_h);
-    if (std::isinf(o.policy.r))
-      row("r", "inf");
-    else
-      row("r", "%g", o.policy.r);
+    if (o.policy.r_adaptive) {  // the searches' own r and w_h, from the trace (plotted in Work balance)
+      double r_lo = INFINITY, r_hi = -INFINITY, wh_lo = INFINITY, wh_hi = -INFINITY;
+      for (const TraceSearch& x : d.searches) {
+        if (!std::isnan(x.r)) r_lo = std::min(r_lo, x.r), r_hi = std::max(r_hi, x.r);
+        if (!std::isnan(x.w_h)) wh_lo = std::min(wh_lo, x.w_h), wh_hi = std::max(wh_hi, x.w_h);
+      }
+      if (wh_lo > wh_hi || (wh_lo == o.policy.w_h && wh_hi == o.policy.w_h))
+        row("w_h", "%g", o.policy.w_h);
+      else if (wh_lo == wh_hi)
+        row("w_h", "%g (searches: %g)", o.policy.w_h, wh_lo);
+      else
+        row("w_h", "%g (searches: %g to %g)", o.policy.w_h, wh_lo, wh_hi);
+      if (r_lo > r_hi)
+        row("r", "adaptive (no search recorded)");
+      else
+        row("r", "adaptive (searches: %s to %s)", plot::short_number(r_lo).c_str(), plot::short_number(r_hi).c_str());
+    } else {
+      row("w_h", "%g", o.policy.w_h);
+      if (std::isinf(o.policy.r))
+        row("r", "inf");
+      else
+        row("r", "%g", o.policy.r);
+    }
     row("w_f (focal bound)", "%g", o.policy.w_f());
     row("LB mode", "%s", to_string(o.policy.lb));
     row("target conflicts in c", "%s", o.target_conflicts ? "yes" : "no");
