@@ -118,6 +118,25 @@ def compare(rows, measure="time"):
             "map_best_r": map_best_r}
 
 
+def against_baseline(rows):
+    """The adaptive setting in `rows` (one axes key) against the sweep's baseline (EECBS): the
+    goal at w_so 1.1 and 1.5 is that adaptive does not lose to it. St.compare's speedups over
+    the instances the baseline solved (adaptive charged its limit where it did not solve),
+    and the instances the baseline solved that adaptive did not. None without both settings."""
+    a_set = next((r["setting"] for r in rows if r["r"] == "adaptive"), None)
+    base = next((r["setting"] for r in rows if r.get("is_baseline") == "1"), None)
+    if a_set is None or base is None:
+        return None
+    c = St.compare(rows, a_set, base)
+    if c is None:
+        return None
+    solved = {St.instance(r) for r in rows if r["setting"] == a_set and St.is_solved(r)}
+    c["lost"] = sum(1 for r in rows if r["setting"] == base and St.is_solved(r) and St.instance(r) not in solved)
+    c["not_lose"] = c["solved"] >= c["base_solved"] and c["median"] >= 1
+    c["baseline"] = base
+    return c
+
+
 def oracle_section(rows, name):
     doc = _sweep_doc(name)
     train, report = _indices(doc.get("train_scens")), _indices(doc.get("report_scens"))
@@ -155,12 +174,27 @@ def oracle_section(rows, name):
                         maps_body.append([ax_key.replace(";", ", ") or "-", m, cm["n"], F.pct(cm["wins"]), F.num(cm["median_oracle"]),
                                           F.num(cm["median_map_best"]), mb,
                                           F.num(cm["worst_r5"]), f"{cm['solved']['adaptive']} / {cm['solved']['r = 5']}"])
+    base_body = []
+    for ax_key, arows in G.by(rows, lambda r: r["axes"]).items():
+        sel = [r for r in arows if (int(r["scen_index"]) in report) or not report]
+        c = against_baseline(sel) if sel else None
+        if c:
+            base_body.append([ax_key.replace(";", ", ") or "-", c["baseline"], c["n"], f"{c['solved']} / {c['base_solved']}",
+                              c["lost"], F.num(c["median"]), F.num(c["geomean"]), F.pct(c["faster"]),
+                              "yes" if c["not_lose"] else "no"])
     if not body:
         return ["No adaptive and fixed-r rows to compare.", ""]
     out.append(F.table(["axes", "scens", "measure", "instances", "adaptive beats r = 5 (of those differing > 5%)",
                         "solved adaptive / r = 5 / oracle", "median adaptive / oracle", "geo mean adaptive / oracle",
                         "median adaptive / per-map best r", "median adaptive / r = 5", "worst adaptive / r = 5", "oracle's r (instances)",
                         "goals met (>= 60%, solved >=, <= 1.25, <= 2)"], body))
+    if base_body:
+        out += ["", "Adaptive against the baseline (report scens; speedup = baseline time / adaptive time over the "
+                "instances the baseline solved, adaptive charged its time limit where it did not solve; the goal at "
+                "w_so 1.1 and 1.5: adaptive does not lose, i.e. solves at least as many and has a median speedup >= 1):", "",
+                F.table(["axes", "baseline", "instances (baseline solved)", "solved adaptive / baseline",
+                         "baseline solved, adaptive not", "median speedup", "geo mean speedup", "adaptive faster",
+                         "does not lose"], base_body)]
     out += ["", "Per map (report scens):", "",
             F.table(["axes", "map", "instances", "beats r = 5", "median adaptive / oracle", "median adaptive / per-map best r",
                      "per-map best r (agents: r)", "worst adaptive / r = 5",

@@ -25,6 +25,8 @@
 //
 // r only reorders FOCAL, so the w_so bound holds whatever r is picked. No clock and no
 // randomness: the same solve makes the same choices. Fixed-size state, no allocation.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -60,6 +62,16 @@ class AdaptiveR {
   static double w_h_for(double w_h, double w_so) {
     const double x = w_so >= 2 ? 1.0 : (w_so - 1) * (w_so - 1);
     return 1 + (w_h - 1) * x;
+  }
+  // Below w_so 2, after the root: that w_h scaled by the share of the suboptimality budget the
+  // expanded CT node has left, slack = (w_so * LB - cost) / ((w_so - 1) * LB) in [0, 1], as
+  // 1 + (w_h_root - 1) * slack^kSlackExponent: greedy while the budget lasts, FOCAL by
+  // (c, g + h) as EECBS once the node's cost nears w_so * LB (docs/solver.md, "Adaptive r").
+  static constexpr double kSlackExponent = 2;
+  static double w_h_for_node(double w_h_root, double w_so, double lb, double cost) {
+    if (w_so >= 2 || !(lb > 0)) return w_h_root;
+    const double slack = std::clamp((w_so * lb - cost) / ((w_so - 1) * lb), 0.0, 1.0);
+    return 1 + (w_h_root - 1) * std::pow(slack, kSlackExponent);
   }
   int best() const { return best_; }
   int moves() const { return moves_; }

@@ -341,6 +341,9 @@ bool Search::plan(int agent, int node_id, bool soft, PathDelta& out) {
     chosen = opt_.policy;
     chosen.r = AdaptiveR::r_of(arm);
     chosen.w_h = AdaptiveR::w_h_for(opt_.policy.w_h, opt_.policy.w_so);
+    if (node_id > 0)  // the expanded node's cost against the solve's LB
+      chosen.w_h = AdaptiveR::w_h_for_node(chosen.w_h, opt_.policy.w_so, static_cast<double>(stats_.lb),
+                                           static_cast<double>(nodes_[nodes_[node_id].parent].cost));
     policy = &chosen;
   }
   if (obs_) obs_->ll_begin(LLBegin{sid, node_id, agent, ct_.size(), policy});

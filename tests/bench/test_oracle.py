@@ -57,6 +57,20 @@ class Oracle(unittest.TestCase):
         rows = [dict(r, baseline="EECBS", low_level="wf", wh="8", is_baseline="0") for r in ROWS]
         self.assertIsNone(report.grid_cells(rows))  # r at one w_h only: no grid, and no ValueError
 
+    def test_against_baseline(self):
+        # EECBS as the baseline: 1.6, 3.0, t/o, 0.5 -> it solved 1, 2 and 4; adaptive 0.8, 1.5, 2.04, t/o
+        # speedups 2.0, 2.0 and 0.5 / 10 (adaptive charged its limit on 4): median 2.0; faster on 2 of 3;
+        # adaptive solved 3 = EECBS's 3, but not instance 4, which EECBS solved
+        base = [dict(row("EECBS", "inf", i, st, t), is_baseline="1", cost="100")
+                for i, st, t in ((1, "solved", 1.6), (2, "solved", 3.0), (3, "timeout", 10), (4, "solved", 0.5))]
+        c = oracle.against_baseline([dict(r, cost="100") for r in ROWS] + base)
+        self.assertEqual(c["n"], 3)
+        self.assertAlmostEqual(c["median"], 2.0)
+        self.assertAlmostEqual(c["faster"], 2 / 3)
+        self.assertEqual((c["solved"], c["base_solved"], c["lost"]), (3, 3, 1))
+        self.assertTrue(c["not_lose"])
+        self.assertIsNone(oracle.against_baseline(ROWS))  # no baseline rows
+
     def test_no_adaptive_rows(self):
         self.assertIsNone(oracle.compare([r for r in ROWS if r["r"] != "adaptive"]))
         self.assertAlmostEqual(oracle.compare(ROWS[:4])["median_oracle"], 0.8)

@@ -238,6 +238,18 @@ TEST_CASE("adaptive r: the trace records each search's r, file and live, and rou
   for (const TraceSearch& s : focal.searches) REQUIRE((std::isnan(s.r) && std::isnan(s.w_h)));
 }
 
+TEST_CASE("adaptive r: below w_so 2 a CT node's searches scale w_h by the budget the node has left",
+          "[adaptive]") {
+  // slack = (w_so * LB - cost) / ((w_so - 1) * LB); w_h = 1 + (w_h_root - 1) * slack^2
+  CHECK(AdaptiveR::w_h_for_node(2.75, 1.5, 1000, 1000) == Approx(2.75));    // the whole budget left
+  CHECK(AdaptiveR::w_h_for_node(2.75, 1.5, 1000, 1250) == Approx(1.4375));  // half: 1 + 1.75 / 4
+  CHECK(AdaptiveR::w_h_for_node(2.75, 1.5, 1000, 1500) == 1);               // spent
+  CHECK(AdaptiveR::w_h_for_node(2.75, 1.5, 1000, 1700) == 1);               // over the bound (not in FOCAL)
+  CHECK(AdaptiveR::w_h_for_node(2.75, 1.5, 1000, 900) == Approx(2.75));     // below LB: clamped to 1
+  CHECK(AdaptiveR::w_h_for_node(8, 2, 1000, 1900) == 8);                    // from w_so 2 on: unchanged
+  CHECK(AdaptiveR::w_h_for_node(2.75, 1.5, 0, 50) == 2.75);                 // no LB yet
+}
+
 TEST_CASE("adaptive r: w_h is the user's from w_so 2 on and falls towards 1 below, and searches run with it",
           "[adaptive][trace]") {
   CHECK(AdaptiveR::w_h_for(8, 2) == 8);
@@ -255,5 +267,15 @@ TEST_CASE("adaptive r: w_h is the user's from w_so 2 on and falls towards 1 belo
   rec.end(s);
   REQUIRE(s.stats().status == Status::Solved);
   REQUIRE(static_cast<int64_t>(d.searches.size()) == s.stats().ll_calls);
-  for (const TraceSearch& x : d.searches) REQUIRE(x.w_h == Approx(2.75));
+  // the root's searches run with w_h_for; a CT node's with that scaled by its slack, in [1, 2.75]
+  int scaled = 0;
+  for (const TraceSearch& x : d.searches) {
+    if (x.node <= 0) {
+      REQUIRE(x.w_h == Approx(2.75));
+    } else {
+      REQUIRE((x.w_h >= 1 && x.w_h <= 2.75 + 1e-12));
+      scaled += x.w_h < 2.75 - 1e-9;
+    }
+  }
+  CHECK(scaled > 0);  // the replans spend the budget, and w_h follows
 }

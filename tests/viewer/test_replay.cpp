@@ -214,6 +214,9 @@ TEST_CASE("work: with --r adaptive each call's r and w_h are plotted (w_h from w
   REQUIRE(w.wh_per_call.size() == n);
   for (size_t s = 0; s < n; ++s) {
     CHECK(w.r_per_call[s] > 0);
-    CHECK(w.wh_per_call[s] == Approx(2.75));  // 1 + (8 - 1) * (1.5 - 1)^2
+    // the trace's w_h of each search: at the root 1 + (8 - 1) * (1.5 - 1)^2, later scaled by the slack
+    CHECK(w.wh_per_call[s] == Approx(run->data->searches[s].w_h));
+    if (run->data->searches[s].node <= 0) CHECK(w.wh_per_call[s] == Approx(2.75));
+    CHECK((w.wh_per_call[s] >= 1 && w.wh_per_call[s] <= 2.75f + 1e-5f));
   }
 }
