@@ -63,7 +63,8 @@ def compare(rows, measure="time"):
     adaptive = sorted({r["setting"] for r in rows if r["r"] == "adaptive"})
     fixed = {}
     for r in rows:
-        if r["r"] != "adaptive":
+        # WF's fixed r only: the baseline EECBS (focal) says r = inf in its row but is not WF at r = inf
+        if r["r"] != "adaptive" and r.get("low_level") not in ("focal", "wo"):
             try:
                 fixed[r["setting"]] = float(r["r"])
             except ValueError:

@@ -70,6 +70,10 @@ class Oracle(unittest.TestCase):
         self.assertEqual((c["solved"], c["base_solved"], c["lost"]), (3, 3, 1))
         self.assertTrue(c["not_lose"])
         self.assertIsNone(oracle.against_baseline(ROWS))  # no baseline rows
+        # EECBS is no fixed r of WF: with it as focal, the oracle comparison is that of ROWS alone
+        focal = [dict(r, low_level="focal") for r in base]
+        self.assertEqual(oracle.compare(ROWS + focal)["median_oracle"], oracle.compare(ROWS)["median_oracle"])
+        self.assertEqual(oracle.compare(ROWS + focal)["best_r"], {1.0: 1, 5.0: 3})
 
     def test_no_adaptive_rows(self):
         self.assertIsNone(oracle.compare([r for r in ROWS if r["r"] != "adaptive"]))
