@@ -123,7 +123,8 @@ def cmd_collect(args):
 
 def cmd_report(args):
     from . import report
-    path = report.write(args.csv, args.out, preamble=args.preamble, title=args.title, plots_on=not args.no_plots)
+    path = report.write(args.csv, args.out, preamble=args.preamble, title=args.title, plots_on=not args.no_plots,
+                        repeats=args.repeats)
     print(f"wrote {path}")
     return 0
 
@@ -247,6 +248,9 @@ def main(argv=None):
     p.add_argument("--preamble", help="Markdown file put at the top of the report")
     p.add_argument("--title", default="Benchmark results")
     p.add_argument("--no-plots", action="store_true")
+    p.add_argument("--repeats", nargs="+", default=[], metavar="CSV",
+                   help="the same sweep run again (each CSV one repetition): per run, the tables use the run "
+                        "of median time over the CSVs' runs with its run_id")
     p.set_defaults(fn=cmd_report)
 
     p = sub.add_parser("verify", help="rerun a sample of solved rows; check CT / LL expansions and cost are the same")

@@ -312,10 +312,11 @@ def sweep_titles():
     return out
 
 
-def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on=True):
+def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on=True, repeats=()):
     rows = csvlog.read_many(csv_paths)
     if not rows:
         raise ValueError("no rows in " + ", ".join(csv_paths))
+    rows, n_repeated = St.median_of_repeats(rows, [csvlog.read_many([p]) for p in repeats])
     os.makedirs(out_dir, exist_ok=True)
     by_sweep = G.by(rows, lambda r: r["sweep"])
     md = [f"# {title}", ""]
@@ -325,7 +326,9 @@ def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on
     titles = sweep_titles()
     commits = sorted({r["commit"] for r in rows if r.get("commit")})
     md += ["## Runs", "", f"Generated {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())} by `bench report` "
-           f"from {len(rows)} runs; solver commit {', '.join(commits) or 'unknown'}.", "", overview(by_sweep), ""]
+           f"from {len(rows)} runs; solver commit {', '.join(commits) or 'unknown'}." +
+           (f" {n_repeated} of them ran again in {', '.join(os.path.basename(p) for p in repeats)} (`--repeats`): "
+            "each table uses the run of median time of each." if n_repeated else ""), "", overview(by_sweep), ""]
     for name, srows in by_sweep.items():
         kind = srows[0]["table"]
         md += [f"## {titles.get(name, name)}" + (f" (`{name}`)" if name in titles else ""), ""]

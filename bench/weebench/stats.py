@@ -123,6 +123,23 @@ def compare(rows, method, baseline, axes=None, clock=runtime):
     }
 
 
+def median_of_repeats(rows, repeats):
+    """rows: one run per run_id; repeats: lists of rows, each a repetition of the same sweep.
+    Per run_id, the run (a real row, not a mix) of median time among the row and its repeats,
+    unsolved runs counting as their time limit (the lower median of an even count). Returns
+    (rows, the number of run_ids that had repeats)."""
+    by_id = [{r["run_id"]: r for r in rep} for rep in repeats]
+    out, n = [], 0
+    for r in rows:
+        runs = [r] + [rep[r["run_id"]] for rep in by_id if r["run_id"] in rep]
+        if len(runs) > 1:
+            n += 1
+            runs.sort(key=lambda x: runtime(x) if is_solved(x) else float(x["time_limit"]))
+            r = runs[(len(runs) - 1) // 2]
+        out.append(r)
+    return out, n
+
+
 def work(rows, setting, group):
     """Table 4 numbers for one setting over the rows of one group (map, agents, axes), means over
     the scens: total LL nodes (expanded), CT nodes + bypasses (ct_nodes), LL nodes per

@@ -122,5 +122,39 @@ class ReportTables(unittest.TestCase):
         self.assertIn("| M | - | 3/5 (max 10) |", md)   # scen 5 never ran: a failure
 
 
+
+class Repeats(unittest.TestCase):
+    def test_median_of_repeats(self):
+        # M on scen 1 ran three times: 0.5 (ROWS), 0.9, 0.7 -> the 0.7 run; on scen 2 twice: 2.0 and
+        # 1.0 -> the lower median, 1.0; on scen 3 a timeout (10 s) and a 4 s solve -> the solve
+        rep1 = [row("M", 1, "solved", 0.9), row("M", 2, "solved", 1.0), row("M", 3, "solved", 4.0)]
+        rep2 = [row("M", 1, "solved", 0.7)]
+        rows, n = St.median_of_repeats(ROWS, [rep1, rep2])
+        self.assertEqual(n, 3)
+        got = {(r["setting"], r["scen_index"]): r for r in rows}
+        self.assertEqual(len(rows), len(ROWS))
+        self.assertEqual(got[("M", "1")]["runtime_s"], "0.7")
+        self.assertEqual(got[("M", "2")]["runtime_s"], "1.0")
+        self.assertEqual(got[("M", "3")]["status"], "solved")
+        self.assertIs(got[("B", "1")], ROWS[0])  # no repeat: the row itself
+        self.assertEqual(St.median_of_repeats(ROWS, []), (ROWS, 0))
+
+    def test_report_uses_the_median_run(self):
+        # M on scen 2 again at 0.25 s and 0.3 s: the median run (0.3) makes scen 2 a 3.33x speedup, so
+        # M is faster on 2 of 4 and the median speedup over (4, 3.33, 0.3, 0.6) is (3.33 + 0.6) / 2
+        d = H.tempdir(self)
+        paths = [os.path.join(d, f) for f in ("main.csv", "rep1.csv", "rep2.csv")]
+        for path, rows in zip(paths, (ROWS, [row("M", 2, "solved", 0.25)], [row("M", 2, "solved", 0.3)])):
+            log = csvlog.RunLog(path)
+            for r in rows:
+                log.append(r)
+            log.close()
+        with open(report.write(paths[:1], os.path.join(d, "rep"), plots_on=False, repeats=paths[1:])) as f:
+            md = f.read()
+        self.assertIn("1 of them ran again in rep1.csv, rep2.csv", md)
+        self.assertIn("| M | - | 4 | 1.97 |", md)
+        self.assertIn("| 50% |", md)
+
+
 if __name__ == "__main__":
     unittest.main()
