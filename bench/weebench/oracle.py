@@ -57,10 +57,14 @@ def _key(r):
     return (r["map"], r["scen_index"], int(r["agents"]), r["seed"])
 
 
+def _adaptive_setting(rows):
+    return min((r["setting"] for r in rows if r["r"] == "adaptive"), default=None)
+
+
 def compare(rows, measure="time"):
     """Statistics of the adaptive setting in `rows` (one axes key) against r = 5 and the oracle,
     by time (measure="time") or by LL nodes expanded (measure="ll")."""
-    adaptive = sorted({r["setting"] for r in rows if r["r"] == "adaptive"})
+    a_set = _adaptive_setting(rows)
     fixed = {}
     for r in rows:
         # WF's fixed r only: the baseline EECBS (focal) says r = inf in its row but is not WF at r = inf
@@ -69,9 +73,8 @@ def compare(rows, measure="time"):
                 fixed[r["setting"]] = float(r["r"])
             except ValueError:
                 continue
-    if not adaptive or not fixed:
+    if a_set is None or not fixed:
         return None
-    a_set = adaptive[0]
     r5 = next((s for s, v in fixed.items() if v == 5), None)
     by = {}
     for r in rows:
@@ -124,7 +127,7 @@ def against_baseline(rows):
     goal at w_so 1.1 and 1.5 is that adaptive does not lose to it. St.compare's speedups over
     the instances the baseline solved (adaptive charged its limit where it did not solve),
     and the instances the baseline solved that adaptive did not. None without both settings."""
-    a_set = next((r["setting"] for r in rows if r["r"] == "adaptive"), None)
+    a_set = _adaptive_setting(rows)
     base = next((r["setting"] for r in rows if r.get("is_baseline") == "1"), None)
     if a_set is None or base is None:
         return None
@@ -146,7 +149,7 @@ def oracle_section(rows, name):
            "oracle = the best fixed r per instance; per-map best r = the fixed r with the least geometric mean time "
            "over a map's instances at one agent count. The LL-nodes rows compare the low-level nodes expanded "
            "instead (deterministic: free of the machine's noise; unsolved = infinitely many); the goals are judged on runtime.", ""]
-    body, maps_body = [], []
+    body, maps_body, base_body = [], [], []
     for ax_key, arows in G.by(rows, lambda r: r["axes"]).items():
         for part, scens in (("report", report), ("train", train)):
             sel = [r for r in arows if (int(r["scen_index"]) in scens) or (part == "report" and not scens)]
@@ -168,6 +171,11 @@ def oracle_section(rows, name):
             if not found:
                 continue
             if part == "report":
+                cb = against_baseline(sel)
+                if cb:
+                    base_body.append([ax_key.replace(";", ", ") or "-", cb["baseline"], cb["n"],
+                                      f"{cb['solved']} / {cb['base_solved']}", cb["lost"], F.num(cb["median"]),
+                                      F.num(cb["geomean"]), F.pct(cb["faster"]), "yes" if cb["not_lose"] else "no"])
                 for m in G.maps_in_order(sel):
                     cm = compare([r for r in sel if G.map_name(r) == m])
                     if cm:
@@ -175,14 +183,6 @@ def oracle_section(rows, name):
                         maps_body.append([ax_key.replace(";", ", ") or "-", m, cm["n"], F.pct(cm["wins"]), F.num(cm["median_oracle"]),
                                           F.num(cm["median_map_best"]), mb,
                                           F.num(cm["worst_r5"]), f"{cm['solved']['adaptive']} / {cm['solved']['r = 5']}"])
-    base_body = []
-    for ax_key, arows in G.by(rows, lambda r: r["axes"]).items():
-        sel = [r for r in arows if (int(r["scen_index"]) in report) or not report]
-        c = against_baseline(sel) if sel else None
-        if c:
-            base_body.append([ax_key.replace(";", ", ") or "-", c["baseline"], c["n"], f"{c['solved']} / {c['base_solved']}",
-                              c["lost"], F.num(c["median"]), F.num(c["geomean"]), F.pct(c["faster"]),
-                              "yes" if c["not_lose"] else "no"])
     if not body:
         return ["No adaptive and fixed-r rows to compare.", ""]
     out.append(F.table(["axes", "scens", "measure", "instances", "adaptive beats r = 5 (of those differing > 5%)",

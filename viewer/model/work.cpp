@@ -78,6 +78,7 @@ void build_work(const Run& run, WorkSeries& w) {
   w.root_pops = pops_in_phase[0];
   w.r_per_call.clear();
   w.wh_per_call.clear();
+  w.r_min = w.r_max = w.wh_min = w.wh_max = NAN;
   w.ct_per_call.assign(ns, 0);
   bool any_r = false;
   for (int s = 0; s < ns; ++s) {
@@ -91,6 +92,8 @@ void build_work(const Run& run, WorkSeries& w) {
       const double r = d.searches[s].r, wh = d.searches[s].w_h;
       w.r_per_call[s] = std::isnan(r) ? 0.0f : std::isinf(r) ? WorkSeries::kRInf : static_cast<float>(r);
       w.wh_per_call[s] = std::isnan(wh) ? 0.0f : static_cast<float>(wh);
+      if (!std::isnan(r)) w.r_min = std::fmin(w.r_min, r), w.r_max = std::fmax(w.r_max, r);
+      if (!std::isnan(wh)) w.wh_min = std::fmin(w.wh_min, wh), w.wh_max = std::fmax(w.wh_max, wh);
     }
   }
 

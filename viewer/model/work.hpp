@@ -6,6 +6,7 @@
 
 #include "weecbs/trace_data.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -41,6 +42,8 @@ struct WorkSeries {
   std::vector<float> open_end, focal_end;  // OPEN and FOCAL sizes at its last recorded pop
   std::vector<float> r_per_call;           // wf's r of each search (inf as kRInf); empty when no search recorded one
   std::vector<float> wh_per_call;          // wf's w_h of each search (0: not recorded); empty when r_per_call is
+  double r_min = NAN, r_max = NAN;         // over the searches that recorded an r (NaN: none)
+  double wh_min = NAN, wh_max = NAN;       // over the searches that recorded a w_h
   std::vector<float> ct_per_call;          // CT expansions made before each search
   static constexpr float kRInf = 64;
   int64_t total_pops = 0, root_pops = 0;

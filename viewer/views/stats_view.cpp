@@ -2,11 +2,11 @@
 
 #include "model/describe.hpp"
 #include "model/solver_flags.hpp"
+#include "model/work.hpp"
 #include "views/palette.hpp"
 #include "views/plot.hpp"
 #include "views/widgets.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -63,21 +63,18 @@ void draw_stats(Run& run) {
     row("low level", "%s", to_string(o.policy.kind));
     row("w_so", "%g", o.policy.w_so);
     if (o.policy.r_adaptive) {  // the searches' own r and w_h, from the trace (plotted in Work balance)
-      double r_lo = INFINITY, r_hi = -INFINITY, wh_lo = INFINITY, wh_hi = -INFINITY;
-      for (const TraceSearch& x : d.searches) {
-        if (!std::isnan(x.r)) r_lo = std::min(r_lo, x.r), r_hi = std::max(r_hi, x.r);
-        if (!std::isnan(x.w_h)) wh_lo = std::min(wh_lo, x.w_h), wh_hi = std::max(wh_hi, x.w_h);
-      }
-      if (wh_lo > wh_hi || (wh_lo == o.policy.w_h && wh_hi == o.policy.w_h))
+      const WorkSeries& w = run.work_series();
+      if (std::isnan(w.wh_min) || (w.wh_min == o.policy.w_h && w.wh_max == o.policy.w_h))
         row("w_h", "%g", o.policy.w_h);
-      else if (wh_lo == wh_hi)
-        row("w_h", "%g (searches: %g)", o.policy.w_h, wh_lo);
+      else if (w.wh_min == w.wh_max)
+        row("w_h", "%g (searches: %g)", o.policy.w_h, w.wh_min);
       else
-        row("w_h", "%g (searches: %g to %g)", o.policy.w_h, wh_lo, wh_hi);
-      if (r_lo > r_hi)
+        row("w_h", "%g (searches: %g to %g)", o.policy.w_h, w.wh_min, w.wh_max);
+      if (std::isnan(w.r_min))
         row("r", "adaptive (no search recorded)");
       else
-        row("r", "adaptive (searches: %s to %s)", plot::short_number(r_lo).c_str(), plot::short_number(r_hi).c_str());
+        row("r", "adaptive (searches: %s to %s)", plot::short_number(w.r_min).c_str(),
+            plot::short_number(w.r_max).c_str());
     } else {
       row("w_h", "%g", o.policy.w_h);
       if (std::isinf(o.policy.r))
