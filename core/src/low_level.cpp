@@ -31,7 +31,7 @@ struct OpenAfter {
     return a.h > b.h || (a.h == b.h && a.node > b.node);
   }
 };
-// Closed-table slot of key (t << 33 | cell << 1 | wait_at_goal): cells come in blocks of eight
+// Closed-table slot of the state (t, cell, wait_at_goal): cells come in blocks of eight
 // consecutive cells, one cache line of 8-byte slots, and a block of one timestep goes to a
 // hashed place. A successor one cell over usually shares its parent's line (the prefetch
 // below loads the others); a block's slots are its own unless another block hashes onto them,
@@ -40,26 +40,31 @@ struct OpenAfter {
 // different timesteps overlapped: on a 32x32 map a lookup probed about ten slots.) A slot holds
 // the node and a stamp only: the key is the node's own (t, cell, wait_at_goal), read from the
 // node, which a hit reads next anyway.
-inline size_t slot_of(uint64_t key) {
-  const uint64_t cell = (key >> 1) & 0xFFFFFFFFu, t = key >> 33;
-  const uint64_t x = ((t << 32) | (cell >> 3)) * 0x9E3779B97F4A7C15ull;
-  return static_cast<size_t>(((x >> 32) << 3) + (cell & 7) + (key & 1));
+inline size_t slot_of(int t, int cell, unsigned wait_at_goal) {
+  const uint64_t x = ((static_cast<uint64_t>(t) << 32) | (static_cast<uint32_t>(cell) >> 3)) * 0x9E3779B97F4A7C15ull;
+  return static_cast<size_t>(((x >> 32) << 3) + (static_cast<uint32_t>(cell) & 7) + wait_at_goal);
 }
-inline uint64_t key_of(int t, int cell, unsigned wait_at_goal) {
-  return (static_cast<uint64_t>(t) << 33) | (static_cast<uint64_t>(cell) << 1) | wait_at_goal;
-}
-inline uint64_t key_of(const LowLevelSearch::Node& n) { return key_of(n.t, n.cell, n.wait_at_goal); }
+inline size_t slot_of(const LowLevelSearch::Node& n) { return slot_of(n.t, n.cell, n.wait_at_goal); }
 
 // FOCAL's order as one 128-bit comparison, without branches: in a heap the outcome is a coin
 // flip, so a mispredicted branch per comparison cost more than the comparison.
 struct FocalAfter {
+  __extension__ using u128 = unsigned __int128;
   bool operator()(const LowLevelSearch::FocalEntry& a, const LowLevelSearch::FocalEntry& b) const {
-    __extension__ using u128 = unsigned __int128;
     const u128 ka = (static_cast<u128>(a.k1) << 64) | a.k2, kb = (static_cast<u128>(b.k1) << 64) | b.k2;
     if (__builtin_expect(ka == kb, 0)) return a.node > b.node;  // (k1, k2) ties are rare
     return ka > kb;
   }
+  bool operator()(const LowLevelSearch::FocalEntry128& a, const LowLevelSearch::FocalEntry128& b) const {
+    return ((static_cast<u128>(a.hi) << 64) | a.lo) > ((static_cast<u128>(b.hi) << 64) | b.lo);
+  }
 };
+// A FOCAL entry's node, and whether it is the node's live entry (stale ones are skipped on pop).
+inline int node_of(const LowLevelSearch::FocalEntry& e) { return e.node; }
+inline bool live(const LowLevelSearch::FocalEntry& e, const LowLevelSearch::Node& n) {
+  return n.version == e.version && n.in_open && n.in_focal;
+}
+inline int node_of(const LowLevelSearch::FocalEntry128& e) { return static_cast<int>(static_cast<uint32_t>(e.lo >> 8)); }
 
 // FOCAL's heap: 4-ary (half a binary heap's levels; a node's four children are adjacent), with
 // the pop deferred: the popped root stays in place until the next push, which overwrites it
@@ -117,42 +122,65 @@ inline uint64_t order_bits(double v) {
   std::memcpy(&b, &v, sizeof b);
   return b;
 }
-inline void pack(LowLevelSearch::FocalEntry& e, double primary, uint32_t secondary, int h, uint32_t tie) {
+inline void pack(LowLevelSearch::FocalEntry& e, double primary, uint32_t secondary, int h, uint32_t tie, int node,
+                 uint32_t version) {
   e.k1 = order_bits(primary);
   e.k2 = (static_cast<uint64_t>(std::min<uint32_t>(secondary, 0xFFFFFF)) << 40) |
          (static_cast<uint64_t>(std::min(h, 0xFFFFF)) << 20) | (tie & 0xFFFFF);
+  e.node = node;
+  e.version = version;
+}
+
+// The focal policy's key, c, then f, h, tie and node, in exactly 128 bits (c and f saturate at
+// 2^24 - 1 and h at 2^20 - 1, as pack() does; the order is pack()'s then the node's), with the
+// low 8 bits of the node's version last: one compare orders two entries, no tie branch. An
+// entry is live if its version byte, c and f are the node's: each improvement of a node lowers
+// (f, c) strictly, so no two of a node's entries share (f, c).
+inline uint64_t focal128_hi(int c, int f, int h) {
+  return (static_cast<uint64_t>(std::min<uint32_t>(static_cast<uint32_t>(c), 0xFFFFFF)) << 40) |
+         (static_cast<uint64_t>(std::min<uint32_t>(static_cast<uint32_t>(f), 0xFFFFFF)) << 16) |
+         (static_cast<uint64_t>(std::min(h, 0xFFFFF)) >> 4);
+}
+inline bool live(const LowLevelSearch::FocalEntry128& e, const LowLevelSearch::Node& n) {
+  return n.in_open && n.in_focal && (n.version & 255) == (e.lo & 255) &&
+         (e.hi >> 16) == (focal128_hi(n.c, n.g + n.h, 0) >> 16);
 }
 
 // Keys of each policy (see policy.hpp); f_focal is the paper's FOCAL value, for traces.
 struct FocalKeys {  // FOCAL by c, ties f, h
   static constexpr bool kWO = false;
+  using Entry = LowLevelSearch::FocalEntry128;
   double w_f;
   double f_open(int g, int h) const { return g + h; }
-  void key(int g, int h, int c, double, uint32_t tie, LowLevelSearch::FocalEntry& e) const {
-    pack(e, c, static_cast<uint32_t>(g + h), h, tie);
+  void key(int g, int h, int c, double, uint32_t tie, int node, uint32_t version, Entry& e) const {
+    e.hi = focal128_hi(c, g + h, h);
+    e.lo = (static_cast<uint64_t>(std::min(h, 0xFFFFF) & 15) << 60) | (static_cast<uint64_t>(tie & 0xFFFFF) << 40) |
+           (static_cast<uint64_t>(static_cast<uint32_t>(node)) << 8) | (version & 255);
   }
   double f_focal(int, int, int c) const { return c; }
   double lb(double f_best, int) const { return f_best; }
 };
 struct WFKeys {  // FOCAL by g + w_h * (h + r * c), ties f; r = inf: c, then g + w_h * h, then f
   static constexpr bool kWO = false;
+  using Entry = LowLevelSearch::FocalEntry;
   double w_f, w_h, r;
   bool r_inf;
   double f_open(int g, int h) const { return g + h; }
-  void key(int g, int h, int c, double, uint32_t tie, LowLevelSearch::FocalEntry& e) const {
+  void key(int g, int h, int c, double, uint32_t tie, int node, uint32_t version, Entry& e) const {
     const double primary = r_inf ? c * kLex + (g + w_h * h) : g + w_h * (h + r * c);
-    pack(e, primary, static_cast<uint32_t>(g + h), h, tie);
+    pack(e, primary, static_cast<uint32_t>(g + h), h, tie, node, version);
   }
   double f_focal(int g, int h, int c) const { return r_inf ? c : g + w_h * (h + r * c); }
   double lb(double f_best, int) const { return f_best; }
 };
 struct WOKeys {  // OPEN by g + w_h * h; FOCAL by c, ties f_open, h
   static constexpr bool kWO = true;
+  using Entry = LowLevelSearch::FocalEntry;
   double w_f, w_h;
   bool improved;
   double f_open(int g, int h) const { return g + w_h * h; }
-  void key(int, int h, int c, double f, uint32_t tie, LowLevelSearch::FocalEntry& e) const {
-    pack(e, c * kLex + f, 0, h, tie);
+  void key(int, int h, int c, double f, uint32_t tie, int node, uint32_t version, Entry& e) const {
+    pack(e, c * kLex + f, 0, h, tie, node, version);
   }
   double f_focal(int, int, int c) const { return c; }
   double lb(double f_best, int g_min) const { return improved ? (f_best + (w_h - 1) * g_min) / w_h : f_best / w_h; }
@@ -207,11 +235,20 @@ void LowLevelSearch::reset(const Grid& g) {
 
 size_t LowLevelSearch::bytes() const {
   size_t b = nodes_.capacity() * sizeof(Node) + open_.capacity() * sizeof(OpenEntry) +
-             rest_.capacity() * sizeof(OpenEntry) + focal_.capacity() * sizeof(FocalEntry) +
+             rest_.capacity() * sizeof(OpenEntry) + focal_.capacity() * sizeof(FocalEntry) + focal128_.capacity() * sizeof(FocalEntry128) +
              hash_.capacity() * sizeof(Slot) + (g_count_.capacity() + f_count_.capacity()) * 4 +
              nodes_hint_.capacity() * sizeof(size_t);
   for (const auto& v : buckets_) b += v.capacity() * sizeof(Waiting) + sizeof(v);
   return b;
+}
+
+template <>
+std::vector<LowLevelSearch::FocalEntry>& LowLevelSearch::focal_heap() {
+  return focal_;
+}
+template <>
+std::vector<LowLevelSearch::FocalEntry128>& LowLevelSearch::focal_heap() {
+  return focal128_;
 }
 
 void LowLevelSearch::next_stamp() {
@@ -230,16 +267,16 @@ void LowLevelSearch::grow_hash() {
   if (hash_.size() < hash_size_) hash_.resize(hash_size_, Slot{-1, 0});
   const size_t mask = hash_size_ - 1;
   for (size_t ni = 0; ni < nodes_.size(); ++ni) {
-    size_t i = slot_of(key_of(nodes_[ni])) & mask;
+    size_t i = slot_of(nodes_[ni]) & mask;
     while (hash_[i].stamp == stamp_) i = (i + 1) & mask;
     hash_[i] = Slot{static_cast<int32_t>(ni), stamp_};
   }
 }
 
-inline int LowLevelSearch::find_or_insert(uint64_t key, int node_if_new, bool& inserted) {
+inline int LowLevelSearch::find_or_insert(int t, int cell, unsigned wait_at_goal, int node_if_new, bool& inserted) {
   if ((hash_used_ + 1) * 2 > hash_size_) grow_hash();
   const size_t mask = hash_size_ - 1;
-  size_t i = slot_of(key) & mask;
+  size_t i = slot_of(t, cell, wait_at_goal) & mask;
   while (true) {
     Slot& s = hash_[i];
     if (s.stamp != stamp_) {
@@ -248,7 +285,8 @@ inline int LowLevelSearch::find_or_insert(uint64_t key, int node_if_new, bool& i
       inserted = true;
       return node_if_new;
     }
-    if (key_of(nodes_[s.node]) == key) {
+    const Node& n = nodes_[s.node];
+    if (n.cell == cell && n.t == t && n.wait_at_goal == wait_at_goal) {
       inserted = false;
       return s.node;
     }
@@ -286,11 +324,13 @@ const LLResult& LowLevelSearch::run(const LLQuery& q, const Policy& p, const Dea
 template <class Keys, bool kTrace>
 void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* deadline, Observer* obs) {
   constexpr bool kIntF = !Keys::kWO;  // integer, monotone f: counts and buckets instead of heaps
+  using E = typename Keys::Entry;
+  std::vector<E>& focal = focal_heap<E>();
   LLResult& R = result_;
   R = LLResult{};
   nodes_.clear();
   open_.clear();
-  focal_.clear();
+  focal.clear();
   focal_popped_ = false;
   rest_.clear();
   next_stamp();
@@ -326,6 +366,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
 
   uint32_t open_count = 0, focal_count = 0;
   double bound = 0;  // FOCAL admits f_open <= bound
+  int f_bound = 0;   // integer f: floor(bound)
   int drained = -1;  // integer f: buckets up to here have moved into FOCAL
   int f_min = 0;     // integer f: smallest f with OPEN nodes
   int g_min = 0;
@@ -334,25 +375,23 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
   // the best of them takes the popped root's place, where it most likely stays, and the
   // others enter at the leaves. Pushing them in generation order let a poor first successor
   // sink from the root through every level while the best one climbed back up.
-  FocalEntry held[5];
+  E held[5];
   int n_held = 0;
   bool holding_back = false;
-  auto push_entry = [&](const FocalEntry& e) {
+  auto push_entry = [&](const E& e) {
     if (focal_popped_) {  // the deferred pop: e replaces the expanded node's entry at the root
       focal_popped_ = false;
-      focal_[0] = e;
-      sift_down(focal_, 0, FocalAfter{});
+      focal[0] = e;
+      sift_down(focal, 0, FocalAfter{});
     } else {
-      focal_.push_back(e);
-      sift_up(focal_, focal_.size() - 1, FocalAfter{});
+      focal.push_back(e);
+      sift_up(focal, focal.size() - 1, FocalAfter{});
     }
   };
   auto push_focal = [&](int ni) {
     const Node& n = nodes_[ni];
-    FocalEntry e;
-    K.key(n.g, n.h, n.c, K.f_open(n.g, n.h), mix(q.seed ^ (static_cast<uint64_t>(ni) << 20)), e);
-    e.node = ni;
-    e.version = n.version;
+    E e;
+    K.key(n.g, n.h, n.c, K.f_open(n.g, n.h), mix(q.seed ^ (static_cast<uint64_t>(ni) << 20)), ni, n.version, e);
     if (holding_back) {
       held[n_held++] = e;
       return;
@@ -388,7 +427,10 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
       std::push_heap(open_.begin(), open_.end(), OpenAfter{});
     }
     n.in_open = 1;
-    n.in_focal = force_focal || K.f_open(n.g, n.h) <= bound;
+    if constexpr (kIntF)
+      n.in_focal = force_focal || n.g + n.h <= f_bound;
+    else
+      n.in_focal = force_focal || K.f_open(n.g, n.h) <= bound;
     if (n.in_focal) {
       ++focal_count;
       push_focal(ni);
@@ -423,7 +465,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
     Node s{q.start, 0, 0, std::max<int>(htab[q.start], lower), 0, -1, 0, 0, 0, 0, 0};
     nodes_.push_back(s);
     bool ins;
-    find_or_insert(key_of(0, q.start, 0), 0, ins);
+    find_or_insert(0, q.start, 0, 0, ins);
     f_min = s.g + s.h;
     enter_open(0, true);
     R.generated = 1;
@@ -437,7 +479,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
       while (f_count_[f_min] == 0) ++f_min;
       f_best = f_min;
       bound = K.w_f * f_best + kEps;
-      const int fb = static_cast<int>(std::floor(bound));
+      const int fb = f_bound = static_cast<int>(std::floor(bound));
       for (int f = drained + 1; f <= fb && f < buckets_used_; ++f) {
         for (const Waiting& w : buckets_[f]) {
           const Node& n = nodes_[w.node];
@@ -470,15 +512,14 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
 
     if (focal_popped_) {  // no successor took the last pop's place
       focal_popped_ = false;
-      pop_root(focal_, FocalAfter{});
+      pop_root(focal, FocalAfter{});
     }
     int ni;
     while (true) {
-      const FocalEntry& e = focal_.front();
-      const Node& n = nodes_[e.node];
-      ni = e.node;
-      if (n.version == e.version && n.in_open && n.in_focal) break;
-      pop_root(focal_, FocalAfter{});  // stale
+      const E& e = focal.front();
+      ni = node_of(e);
+      if (live(e, nodes_[ni])) break;
+      pop_root(focal, FocalAfter{});  // stale
     }
     focal_popped_ = true;
     Node& cur = nodes_[ni];
@@ -519,13 +560,13 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
     const unsigned moves = moves_[cell] | (at_static ? 0u : 16u);  // bit 4: the wait, last
     {  // the successors' closed-table slots and h (cell - 1 .. cell + 1 share lines), loaded early
       const size_t mask = hash_size_ - 1;
-      __builtin_prefetch(&hash_[slot_of(key_of(tt, cell, 0)) & mask]);
+      __builtin_prefetch(&hash_[slot_of(tt, cell, 0) & mask]);
       if (moves & 1) {
-        __builtin_prefetch(&hash_[slot_of(key_of(tt, cell + step_[0], 0)) & mask]);
+        __builtin_prefetch(&hash_[slot_of(tt, cell + step_[0], 0) & mask]);
         __builtin_prefetch(&htab[cell + step_[0]]);
       }
       if (moves & 2) {
-        __builtin_prefetch(&hash_[slot_of(key_of(tt, cell + step_[1], 0)) & mask]);
+        __builtin_prefetch(&hash_[slot_of(tt, cell + step_[1], 0) & mask]);
         __builtin_prefetch(&htab[cell + step_[1]]);
       }
     }
@@ -543,10 +584,8 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
         nc += pt->step_conflicts(cell, next, tt);
         if (count_target && next == goal && !wag && ng >= lower) nc += pt->agents_visiting_after(goal, tt);
       }
-      const double nf = K.f_open(ng, nh);
-      const uint64_t key = key_of(tt, next, wag);
       bool inserted;
-      const int mi = find_or_insert(key, static_cast<int>(nodes_.size()), inserted);
+      const int mi = find_or_insert(tt, next, wag, static_cast<int>(nodes_.size()), inserted);
       if (inserted) {
         nodes_.push_back(Node{next, tt, ng, nh, nc, ni, 0, wag, 0, 0, 0});
         enter_open(mi, false);
@@ -554,8 +593,13 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
         continue;
       }
       Node& m = nodes_[mi];
-      const double mf = K.f_open(m.g, m.h);
-      if (!(nf < mf - kEps || (nf <= mf + kEps && nc < m.c))) continue;
+      if constexpr (kIntF) {  // the same test on integers
+        const int nfi = ng + nh, mfi = m.g + m.h;
+        if (!(nfi < mfi || (nfi == mfi && nc < m.c))) continue;
+      } else {
+        const double nf = K.f_open(ng, nh), mf = K.f_open(m.g, m.h);
+        if (!(nf < mf - kEps || (nf <= mf + kEps && nc < m.c))) continue;
+      }
       const bool was_focal = m.in_open && m.in_focal;
       if (m.in_open) {
         leave_open(m);

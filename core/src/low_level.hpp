@@ -63,16 +63,19 @@ class LowLevelSearch {
     int32_t h, node;
     uint32_t version, pad;
   };
-  struct FocalEntry {  // ordered by k1, then k2 (see the policies' key() in low_level.cpp)
+  struct FocalEntry {  // ordered by k1, then k2, then node (see the policies' key() in low_level.cpp)
     uint64_t k1, k2;
     int32_t node;
     uint32_t version;
+  };
+  struct alignas(16) FocalEntry128 {  // the focal policy's: its whole order, node and version in one number
+    uint64_t lo, hi;                  // the 128-bit key hi:lo (FocalKeys in low_level.cpp)
   };
 
  private:
   template <class Keys, bool kTrace>
   void search(const LLQuery& q, const Keys& keys, const Deadline* deadline, Observer* obs);
-  [[gnu::always_inline]] int find_or_insert(uint64_t key, int node_if_new, bool& inserted);
+  [[gnu::always_inline]] int find_or_insert(int t, int cell, unsigned wait_at_goal, int node_if_new, bool& inserted);
   void grow_hash();
 
   const Grid* grid_ = nullptr;
@@ -83,6 +86,9 @@ class LowLevelSearch {
   // policy: with integer f (focal, wf) F_best only rises, so OPEN is a count per f and the
   // OPEN nodes outside FOCAL wait in buckets by f; with real f (wo) both are lazy heaps.
   std::vector<FocalEntry> focal_;
+  std::vector<FocalEntry128> focal128_;  // FOCAL of the focal policy
+  template <class E>
+  std::vector<E>& focal_heap();
   bool focal_popped_ = false;  // focal_[0] was popped; the next push overwrites it
   std::vector<OpenEntry> open_;
   std::vector<OpenEntry> rest_;
