@@ -118,6 +118,19 @@ def _ratio(ref, ours, clock):
     return f">= {F.num(float(ref['time_limit']) / t)}", None
 
 
+def _ll_rate(r):
+    """Our low level's expansions per second of its own time (ll_expanded / ll_time_s, the planning
+    searches only); None for the reference, which does not report that time."""
+    if r is None or not St.is_solved(r):
+        return None
+    t = float(St.extra(r).get("ll_time_s") or 0)
+    return int(r["ll_expanded"]) / t if t > 0 else None
+
+
+def _rate_text(v):
+    return "-" if v is None else f"{v / 1e6:.2f}M"
+
+
 def _cell(r, col):
     if r is None:
         return None
@@ -143,8 +156,11 @@ def table(rows):
                      _two(_cell(ref, "ll_expanded"), _cell(ours, "ll_expanded")),
                      _two(ref and F.num(_lb_ratio(ref), 4), ours and F.num(_lb_ratio(ours), 4)),
                      _two(ref and F.num(St.runtime(ref)), ours and F.num(St.runtime(ours))),
-                     t1, t2, t3, F.pct(min(shares)) if shares else "-"])
-        s = summ.setdefault(name, {"n": 0, "ref_ok": 0, "ours_ok": 0, "t": [], "ts": [], "tc": [], "ll": [], "cost": []})
+                     t1, t2, t3, F.pct(min(shares)) if shares else "-", _rate_text(_ll_rate(ours))])
+        s = summ.setdefault(name, {"n": 0, "ref_ok": 0, "ours_ok": 0, "t": [], "ts": [], "tc": [], "ll": [], "cost": [],
+                                   "rate": []})
+        if _ll_rate(ours) is not None:
+            s["rate"].append(_ll_rate(ours))
         s["n"] += 1
         s["ref_ok"] += St.is_solved(ref)
         s["ours_ok"] += St.is_solved(ours)
@@ -158,16 +174,16 @@ def table(rows):
                 s["cost"].append(int(ours["cost"]) / int(ref["cost"]))
     head = ["map", "scen", "k", "solver", "status (ref / ours)", "CT expanded", "bypasses", "LL expanded",
             "cost / LB", "runtime s", "ref / ours", "ref / ours w/o preprocessing", "ref / ours by process CPU",
-            "min CPU share"]
+            "min CPU share", "ours LL expansions/s"]
     sbody = []
     for name, s in summ.items():
         sbody.append([name, s["n"], f"{s['ref_ok']} / {s['ours_ok']}", len(s["t"]),
                       F.num(St.median(s["t"])), F.num(min(s["t"]) if s["t"] else math.nan), F.num(St.median(s["ts"])),
                       F.num(St.median(s["tc"])), F.num(St.median(s["ll"])), F.num(max(s["ll"]) if s["ll"] else math.nan),
-                      F.num(St.median(s["cost"]), 4)])
+                      F.num(St.median(s["cost"]), 4), _rate_text(St.median(s["rate"]) if s["rate"] else None)])
     shead = ["solver", "instances", "solved (ref / ours)", "both solved", "median ref / ours", "worst ref / ours",
              "median w/o preprocessing", "median by process CPU", "median LL ours / ref", "max LL ours / ref",
-             "median cost ours / ref"]
+             "median cost ours / ref", "median ours LL expansions/s"]
     return F.table(head, body), F.table(shead, sbody)
 
 
