@@ -571,9 +571,8 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
       }
     }
     holding_back = true;
-    for (int d = 0; d < 5; ++d) {
-      if (!((moves >> d) & 1)) continue;
-      const int next = d < 4 ? cell + step_[d] : cell;
+    for (unsigned todo = moves; todo != 0; todo &= todo - 1) {  // the set bits, lowest first
+      const int next = cell + step_[__builtin_ctz(todo)];
       if (ct.vertex_blocked(next, tt)) continue;
       if (next != cell && ct.edge_blocked(cell, next, tt)) continue;
       const int nh = std::max<int>(htab[next], lower - ng);
