@@ -64,7 +64,9 @@ inline int node_of(const LowLevelSearch::FocalEntry& e) { return e.node; }
 inline bool live(const LowLevelSearch::FocalEntry& e, const LowLevelSearch::Node& n) {
   return n.version == e.version && n.in_open && n.in_focal;
 }
-inline int node_of(const LowLevelSearch::FocalEntry128& e) { return static_cast<int>(static_cast<uint32_t>(e.lo >> 8)); }
+inline int node_of(const LowLevelSearch::FocalEntry128& e) {
+  return static_cast<int>(static_cast<uint32_t>(e.lo >> 8));
+}
 
 // FOCAL's heap: 4-ary (half a binary heap's levels; a node's four children are adjacent), with
 // the pop deferred: the popped root stays in place until the next push, which overwrites it
@@ -235,9 +237,9 @@ void LowLevelSearch::reset(const Grid& g) {
 
 size_t LowLevelSearch::bytes() const {
   size_t b = nodes_.capacity() * sizeof(Node) + open_.capacity() * sizeof(OpenEntry) +
-             rest_.capacity() * sizeof(OpenEntry) + focal_.capacity() * sizeof(FocalEntry) + focal128_.capacity() * sizeof(FocalEntry128) +
-             hash_.capacity() * sizeof(Slot) + (g_count_.capacity() + f_count_.capacity()) * 4 +
-             nodes_hint_.capacity() * sizeof(size_t);
+             rest_.capacity() * sizeof(OpenEntry) + focal_.capacity() * sizeof(FocalEntry) +
+             focal128_.capacity() * sizeof(FocalEntry128) + hash_.capacity() * sizeof(Slot) +
+             (g_count_.capacity() + f_count_.capacity()) * 4 + nodes_hint_.capacity() * sizeof(size_t);
   for (const auto& v : buckets_) b += v.capacity() * sizeof(Waiting) + sizeof(v);
   return b;
 }

@@ -79,7 +79,7 @@ class LowLevelSearch {
   void grow_hash();
 
   const Grid* grid_ = nullptr;
-  std::vector<uint8_t> moves_;  // per cell: bit d set if cell + step_[d] is a free neighbour
+  std::vector<uint8_t> moves_;     // per cell: bit d set if cell + step_[d] is a free neighbour
   int step_[5] = {0, 0, 0, 0, 0};  // cell offset per direction bit; bit 4 (the wait): 0
   std::vector<Node> nodes_;
   // FOCAL is a lazy 4-ary heap (stale entries are skipped on pop; the pop is deferred). OPEN depends on the
