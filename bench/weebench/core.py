@@ -150,17 +150,18 @@ def table(rows):
         t2, v2 = _ratio(ref, ours, St.search_time)
         t3, v3 = _ratio(ref, ours, St.cpu_time)
         shares = [St.cpu_share(r) for r in (ref, ours) if r is not None and St.cpu_share(r) is not None]
+        rate = _ll_rate(ours)
         body.append([m, scen, k, name, _two(ref and ref["status"], ours and ours["status"]),
                      _two(_cell(ref, "hl_expanded"), _cell(ours, "hl_expanded")),
                      _two(_cell(ref, "bypasses"), _cell(ours, "bypasses")),
                      _two(_cell(ref, "ll_expanded"), _cell(ours, "ll_expanded")),
                      _two(ref and F.num(_lb_ratio(ref), 4), ours and F.num(_lb_ratio(ours), 4)),
                      _two(ref and F.num(St.runtime(ref)), ours and F.num(St.runtime(ours))),
-                     t1, t2, t3, F.pct(min(shares)) if shares else "-", _rate_text(_ll_rate(ours))])
+                     t1, t2, t3, F.pct(min(shares)) if shares else "-", _rate_text(rate)])
         s = summ.setdefault(name, {"n": 0, "ref_ok": 0, "ours_ok": 0, "t": [], "ts": [], "tc": [], "ll": [], "cost": [],
                                    "rate": []})
-        if _ll_rate(ours) is not None:
-            s["rate"].append(_ll_rate(ours))
+        if rate is not None:
+            s["rate"].append(rate)
         s["n"] += 1
         s["ref_ok"] += St.is_solved(ref)
         s["ours_ok"] += St.is_solved(ours)
