@@ -1,6 +1,7 @@
 #include "path_table.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace weecbs {
 
@@ -9,6 +10,8 @@ void PathTable::reset(const Grid& g, const std::vector<int>& goals) {
   mask_.assign(static_cast<size_t>(g.cells()), 0);
   goal_agent_.assign(static_cast<size_t>(g.cells()), -1);
   for (size_t a = 0; a < goals.size(); ++a) goal_agent_[goals[a]] = static_cast<int32_t>(a);
+  goal_.assign(goals.begin(), goals.end());
+  parked_from_.assign(static_cast<size_t>(g.cells()), std::numeric_limits<int32_t>::max());
   paths_.assign(goals.size(), PathRef{});
   cost_count_.clear();
   max_cost_ = -1;
@@ -17,6 +20,7 @@ void PathTable::reset(const Grid& g, const std::vector<int>& goals) {
 void PathTable::insert(int agent, PathRef p) {
   if (has(agent)) remove(agent);
   paths_[agent] = p;
+  if (p.size > 0 && goal_agent_[goal_[agent]] == agent) parked_from_[goal_[agent]] = p.size;
   for (int t = 0; t < p.size; ++t) {
     occ_[p.cells[t]].push_back(Occ{t, agent});
     mask_[p.cells[t]] |= uint64_t{1} << (t & 63);
@@ -41,6 +45,7 @@ void PathTable::remove(int agent) {
   }
   for (int t = 0; t < p.size; ++t) rebuild_mask(p.cells[t]);
   paths_[agent] = PathRef{};
+  if (goal_agent_[goal_[agent]] == agent) parked_from_[goal_[agent]] = std::numeric_limits<int32_t>::max();
   --cost_count_[p.cost()];
   while (max_cost_ >= 0 && cost_count_[max_cost_] == 0) --max_cost_;
 }
@@ -65,7 +70,8 @@ int PathTable::agents_visiting_after(int cell, int t) const {
 
 size_t PathTable::bytes() const {
   size_t b =
-      occ_.size() * sizeof(occ_[0]) + mask_.size() * 8 + goal_agent_.size() * 4 + paths_.size() * sizeof(PathRef);
+      occ_.size() * sizeof(occ_[0]) + mask_.size() * 8 + (goal_agent_.size() + goal_.size() + parked_from_.size()) * 4 +
+      paths_.size() * sizeof(PathRef);
   for (auto& v : occ_) b += v.capacity() * sizeof(Occ);
   return b;
 }

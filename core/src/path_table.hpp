@@ -31,14 +31,15 @@ class PathTable {
 
   // Low level conflict count for one step from -> to arriving at time t: +1 if some path is
   // at `to` at t, +1 for a swap with some path, +1 if an agent already rests at `to`.
-  [[gnu::always_inline]] int step_conflicts(int from, int to, int t) const {
-    int c = 0;
+  // `from_busy` is busy(from, t), the same for every successor of one expansion.
+  bool busy(int cell, int t) const { return (mask_[cell] >> (t & 63)) & 1; }
+  [[gnu::always_inline]] int step_conflicts(int from, int to, int t, bool from_busy) const {
+    int c = t >= parked_from_[to];
     if (occupied(to, t)) ++c;
-    if (from != to && swapped(from, to, t)) ++c;
-    int b = goal_agent_[to];
-    if (b >= 0 && paths_[b].size > 0 && t >= paths_[b].size) ++c;
+    if (from_busy && from != to && swapped(from, to, t)) ++c;
     return c;
   }
+  int step_conflicts(int from, int to, int t) const { return step_conflicts(from, to, t, busy(from, t)); }
   // Number of other agents that pass `cell` after time t (the "target" conflict count).
   int agents_visiting_after(int cell, int t) const;
 
@@ -60,8 +61,7 @@ class PathTable {
       if (o.t == t) return true;
     return false;
   }
-  bool swapped(int from, int to, int t) const {
-    if (!((mask_[from] >> (t & 63)) & 1)) return false;
+  bool swapped(int from, int to, int t) const {  // from is busy(from, t)
     for (const Occ& o : occ_[from])
       if (o.t == t && paths_[o.agent].cells[t - 1] == to) return true;
     return false;
@@ -71,6 +71,8 @@ class PathTable {
   std::vector<std::vector<Occ>> occ_;
   std::vector<uint64_t> mask_;  // bit (t mod 64) set if some entry of the cell has that time
   std::vector<int32_t> goal_agent_;
+  std::vector<int32_t> goal_;         // per agent
+  std::vector<int32_t> parked_from_;  // per cell: from when its goal agent rests there (INT32_MAX: never)
   std::vector<PathRef> paths_;
   std::vector<int32_t> cost_count_;
   int max_cost_ = -1;
