@@ -572,7 +572,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
         __builtin_prefetch(&htab[cell + step_[1]]);
       }
     }
-    const bool from_busy = pt && pt->busy(cell, tt);
+    const PathTable::StepsFrom steps = pt ? pt->steps_from(cell, tt) : PathTable::StepsFrom{};
     holding_back = true;
     for (unsigned todo = moves; todo != 0; todo &= todo - 1) {  // the set bits, lowest first
       const int next = cell + step_[__builtin_ctz(todo)];
@@ -583,7 +583,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
       const uint8_t wag = next == goal && cell == goal;
       int nc = c;
       if (pt) {
-        nc += pt->step_conflicts(cell, next, tt, from_busy);
+        nc += pt->step_conflicts(steps, next);
         if (count_target && next == goal && !wag && ng >= lower) nc += pt->agents_visiting_after(goal, tt);
       }
       bool inserted;

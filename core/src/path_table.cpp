@@ -50,6 +50,17 @@ void PathTable::remove(int agent) {
   while (max_cost_ >= 0 && cost_count_[max_cost_] == 0) --max_cost_;
 }
 
+PathTable::StepsFrom PathTable::steps_from(int from, int t) const {
+  StepsFrom s{from, t, 0, {-1, -1}};
+  if (!((mask_[from] >> (t & 63)) & 1)) return s;
+  for (const Occ& o : occ_[from])
+    if (o.t == t) {
+      if (s.n < 2) s.prev[s.n] = paths_[o.agent].cells[t - 1];
+      ++s.n;
+    }
+  return s;
+}
+
 void PathTable::rebuild_mask(int cell) {
   uint64_t m = 0;
   for (const Occ& o : occ_[cell]) m |= uint64_t{1} << (o.t & 63);

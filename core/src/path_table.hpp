@@ -31,15 +31,25 @@ class PathTable {
 
   // Low level conflict count for one step from -> to arriving at time t: +1 if some path is
   // at `to` at t, +1 for a swap with some path, +1 if an agent already rests at `to`.
-  // `from_busy` is busy(from, t), the same for every successor of one expansion.
-  bool busy(int cell, int t) const { return (mask_[cell] >> (t & 63)) & 1; }
-  [[gnu::always_inline]] int step_conflicts(int from, int to, int t, bool from_busy) const {
-    int c = t >= parked_from_[to];
-    if (occupied(to, t)) ++c;
-    if (from_busy && from != to && swapped(from, to, t)) ++c;
+  // The from-cell half is the same for every successor of one expansion: steps_from(from, t)
+  // looks it up once (the cells that the paths at `from` at t came from).
+  struct StepsFrom {
+    int from, t;
+    int n;            // paths at `from` at t; above 2 the swap test looks them up again
+    int32_t prev[2];  // their cells at t - 1
+  };
+  StepsFrom steps_from(int from, int t) const;
+  [[gnu::always_inline]] int step_conflicts(const StepsFrom& s, int to) const {
+    int c = s.t >= parked_from_[to];
+    if (occupied(to, s.t)) ++c;
+    if (s.n > 0 && to != s.from) {
+      if (s.n <= 2)
+        c += to == s.prev[0] || (s.n == 2 && to == s.prev[1]);
+      else
+        c += swapped(s.from, to, s.t);
+    }
     return c;
   }
-  int step_conflicts(int from, int to, int t) const { return step_conflicts(from, to, t, busy(from, t)); }
   // Number of other agents that pass `cell` after time t (the "target" conflict count).
   int agents_visiting_after(int cell, int t) const;
 
@@ -61,7 +71,7 @@ class PathTable {
       if (o.t == t) return true;
     return false;
   }
-  bool swapped(int from, int to, int t) const {  // from is busy(from, t)
+  bool swapped(int from, int to, int t) const {
     for (const Occ& o : occ_[from])
       if (o.t == t && paths_[o.agent].cells[t - 1] == to) return true;
     return false;
