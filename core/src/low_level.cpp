@@ -46,19 +46,7 @@ inline size_t slot_of(int t, int cell, unsigned wait_at_goal) {
 }
 inline size_t slot_of(const LowLevelSearch::Node& n) { return slot_of(n.t, n.cell, n.wait_at_goal); }
 
-// FOCAL's order as one 128-bit comparison, without branches: in a heap the outcome is a coin
-// flip, so a mispredicted branch per comparison cost more than the comparison.
-struct FocalAfter {
-  __extension__ using u128 = unsigned __int128;
-  bool operator()(const LowLevelSearch::FocalEntry& a, const LowLevelSearch::FocalEntry& b) const {
-    const u128 ka = (static_cast<u128>(a.k1) << 64) | a.k2, kb = (static_cast<u128>(b.k1) << 64) | b.k2;
-    if (__builtin_expect(ka == kb, 0)) return a.node > b.node;  // (k1, k2) ties are rare
-    return ka > kb;
-  }
-  bool operator()(const LowLevelSearch::FocalEntry128& a, const LowLevelSearch::FocalEntry128& b) const {
-    return ((static_cast<u128>(a.hi) << 64) | a.lo) > ((static_cast<u128>(b.hi) << 64) | b.lo);
-  }
-};
+using FocalAfter = LowLevelSearch::FocalAfter;
 // A FOCAL entry's node, and whether it is the node's live entry (stale ones are skipped on pop).
 inline int node_of(const LowLevelSearch::FocalEntry& e) { return e.node; }
 inline bool live(const LowLevelSearch::FocalEntry& e, const LowLevelSearch::Node& n) {
@@ -66,52 +54,6 @@ inline bool live(const LowLevelSearch::FocalEntry& e, const LowLevelSearch::Node
 }
 inline int node_of(const LowLevelSearch::FocalEntry128& e) {
   return static_cast<int>(static_cast<uint32_t>(e.lo >> 8));
-}
-
-// FOCAL's heap: 4-ary (half a binary heap's levels; a node's four children are adjacent), with
-// the pop deferred: the popped root stays in place until the next push, which overwrites it
-// and sifts down (the expanded node's best successor, often the next pop, then stops at the
-// root) instead of removing the root and sifting the new entry up from a leaf. The entries
-// popped are the same as with any other heap: the order is total.
-template <class E, class After>
-void sift_down(std::vector<E>& h, size_t i, After after) {
-  const size_t n = h.size();
-  const E x = h[i];
-  while (true) {
-    const size_t c = 4 * i + 1;
-    if (c >= n) break;
-    size_t best;
-    if (c + 3 < n) {  // the usual case: the best of four as a tournament, no branch on its outcomes
-      const size_t a = c + static_cast<size_t>(after(h[c], h[c + 1]));
-      const size_t b = c + 2 + static_cast<size_t>(after(h[c + 2], h[c + 3]));
-      best = after(h[a], h[b]) ? b : a;
-    } else {
-      best = c;
-      for (size_t k = c + 1; k < n; ++k)
-        if (after(h[best], h[k])) best = k;
-    }
-    if (!after(x, h[best])) break;
-    h[i] = h[best];
-    i = best;
-  }
-  h[i] = x;
-}
-template <class E, class After>
-void sift_up(std::vector<E>& h, size_t i, After after) {
-  const E x = h[i];
-  while (i > 0) {
-    const size_t p = (i - 1) / 4;
-    if (!after(h[p], x)) break;
-    h[i] = h[p];
-    i = p;
-  }
-  h[i] = x;
-}
-template <class E, class After>
-void pop_root(std::vector<E>& h, After after) {
-  h[0] = h.back();
-  h.pop_back();
-  if (!h.empty()) sift_down(h, 0, after);
 }
 
 // FOCAL keys as two integers so the heap compares two words: k1 is the primary key (a
@@ -237,20 +179,10 @@ void LowLevelSearch::reset(const Grid& g) {
 
 size_t LowLevelSearch::bytes() const {
   size_t b = nodes_.capacity() * sizeof(Node) + open_.capacity() * sizeof(OpenEntry) +
-             rest_.capacity() * sizeof(OpenEntry) + focal_.capacity() * sizeof(FocalEntry) +
-             focal128_.capacity() * sizeof(FocalEntry128) + hash_.capacity() * sizeof(Slot) +
+             rest_.capacity() * sizeof(OpenEntry) + focal_.bytes() + focal128_.bytes() + hash_.capacity() * sizeof(Slot) +
              (g_count_.capacity() + f_count_.capacity()) * 4 + nodes_hint_.capacity() * sizeof(size_t);
   for (const auto& v : buckets_) b += v.capacity() * sizeof(Waiting) + sizeof(v);
   return b;
-}
-
-template <>
-std::vector<LowLevelSearch::FocalEntry>& LowLevelSearch::focal_heap() {
-  return focal_;
-}
-template <>
-std::vector<LowLevelSearch::FocalEntry128>& LowLevelSearch::focal_heap() {
-  return focal128_;
 }
 
 void LowLevelSearch::next_stamp() {
@@ -327,13 +259,12 @@ template <class Keys, bool kTrace>
 void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* deadline, Observer* obs) {
   constexpr bool kIntF = !Keys::kWO;  // integer, monotone f: counts and buckets instead of heaps
   using E = typename Keys::Entry;
-  std::vector<E>& focal = focal_heap<E>();
+  auto& focal = focal_queue<E>();
   LLResult& R = result_;
   R = LLResult{};
   nodes_.clear();
   open_.clear();
   focal.clear();
-  focal_popped_ = false;
   rest_.clear();
   next_stamp();
   // Start at the size this agent's previous search needed, or the last search's nodes per step
@@ -380,16 +311,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
   E held[5];
   int n_held = 0;
   bool holding_back = false;
-  auto push_entry = [&](const E& e) {
-    if (focal_popped_) {  // the deferred pop: e replaces the expanded node's entry at the root
-      focal_popped_ = false;
-      focal[0] = e;
-      sift_down(focal, 0, FocalAfter{});
-    } else {
-      focal.push_back(e);
-      sift_up(focal, focal.size() - 1, FocalAfter{});
-    }
-  };
+  auto push_entry = [&](const E& e) { focal.push(e); };  // the first may take the expanded node's place
   auto push_focal = [&](int ni) {
     const Node& n = nodes_[ni];
     E e;
@@ -512,18 +434,15 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
     }
     lb = std::max(lb, K.lb(f_best, g_min));
 
-    if (focal_popped_) {  // no successor took the last pop's place
-      focal_popped_ = false;
-      pop_root(focal, FocalAfter{});
-    }
+    focal.settle();  // no successor took the last pop's place
     int ni;
     while (true) {
-      const E& e = focal.front();
+      const E& e = focal.top();
       ni = node_of(e);
       if (live(e, nodes_[ni])) break;
-      pop_root(focal, FocalAfter{});  // stale
+      focal.pop();  // stale
     }
-    focal_popped_ = true;
+    focal.defer_pop();
     Node& cur = nodes_[ni];
     leave_open(cur);
     cur.in_open = 0;

@@ -9,9 +9,11 @@
 // search becomes a plain spatial search; this keeps failing searches finite.
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "constraint_table.hpp"
+#include "focal_queue.hpp"
 #include "path_table.hpp"
 #include "weecbs/grid.hpp"
 #include "weecbs/observer.hpp"
@@ -71,6 +73,19 @@ class LowLevelSearch {
   struct alignas(16) FocalEntry128 {  // the focal policy's: its whole order, node and version in one number
     uint64_t lo, hi;                  // the 128-bit key hi:lo (FocalKeys in low_level.cpp)
   };
+  // FOCAL's order, "a after b", as one 128-bit comparison without branches: in a heap the
+  // outcome is a coin flip, so a mispredicted branch per comparison cost more than the comparison.
+  struct FocalAfter {
+    __extension__ using u128 = unsigned __int128;
+    bool operator()(const FocalEntry& a, const FocalEntry& b) const {
+      const u128 ka = (static_cast<u128>(a.k1) << 64) | a.k2, kb = (static_cast<u128>(b.k1) << 64) | b.k2;
+      if (__builtin_expect(ka == kb, 0)) return a.node > b.node;  // (k1, k2) ties are rare
+      return ka > kb;
+    }
+    bool operator()(const FocalEntry128& a, const FocalEntry128& b) const {
+      return ((static_cast<u128>(a.hi) << 64) | a.lo) > ((static_cast<u128>(b.hi) << 64) | b.lo);
+    }
+  };
 
  private:
   template <class Keys, bool kTrace>
@@ -82,14 +97,19 @@ class LowLevelSearch {
   std::vector<uint8_t> moves_;     // per cell: bit d set if cell + step_[d] is a free neighbour
   int step_[5] = {0, 0, 0, 0, 0};  // cell offset per direction bit; bit 4 (the wait): 0
   std::vector<Node> nodes_;
-  // FOCAL is a lazy 4-ary heap (stale entries are skipped on pop; the pop is deferred). OPEN depends on the
-  // policy: with integer f (focal, wf) F_best only rises, so OPEN is a count per f and the
-  // OPEN nodes outside FOCAL wait in buckets by f; with real f (wo) both are lazy heaps.
-  std::vector<FocalEntry> focal_;
-  std::vector<FocalEntry128> focal128_;  // FOCAL of the focal policy
+  // FOCAL is a lazy 4-ary heap (stale entries are skipped on pop; the pop is deferred:
+  // focal_queue.hpp). OPEN depends on the policy: with integer f (focal, wf) F_best only
+  // rises, so OPEN is a count per f and the OPEN nodes outside FOCAL wait in buckets by f;
+  // with real f (wo) both are lazy heaps.
+  LazyHeap<FocalEntry, FocalAfter> focal_;
+  LazyHeap<FocalEntry128, FocalAfter> focal128_;  // FOCAL of the focal policy
   template <class E>
-  std::vector<E>& focal_heap();
-  bool focal_popped_ = false;  // focal_[0] was popped; the next push overwrites it
+  auto& focal_queue() {
+    if constexpr (std::is_same_v<E, FocalEntry128>)
+      return focal128_;
+    else
+      return focal_;
+  }
   std::vector<OpenEntry> open_;
   std::vector<OpenEntry> rest_;
   std::vector<int32_t> f_count_;
