@@ -338,7 +338,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
     v[i] += d;
   };
   // A node (new, improved or reopened) enters OPEN, and FOCAL when the bound admits it.
-  auto enter_open = [&](int ni, bool force_focal) {
+  auto enter_open = [&](int ni, bool force_focal) __attribute__((always_inline)) {
     Node& n = nodes_[ni];
     ++open_count;
     if constexpr (Keys::kWO) count(g_count_, n.g, 1);
