@@ -218,3 +218,50 @@ TEST_CASE("low level: an expired deadline aborts the search", "[ll]") {
   REQUIRE(r.aborted);
   REQUIRE(!r.found);
 }
+
+TEST_CASE("path table: a step's conflict count is the paths' own, through inserts and removals", "[ll]") {
+  // Dense random paths on a 3x4 grid (several paths at one cell at one time, so the swap test's
+  // fallback for more than two runs too) against a count taken from the paths themselves.
+  Grid g = grid_from_rows({"....", "....", "...."});
+  const int n = 10;
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> cell(0, g.cells() - 1), len(1, 8), coin(0, 2);
+  std::vector<int> goals(n);
+  for (int a = 0; a < n; ++a) goals[a] = a;  // distinct goals: cells 0..9
+  std::vector<std::vector<int32_t>> paths(n);
+  std::vector<bool> in(n, false);
+  PathTable pt;
+  pt.reset(g, goals);
+  auto expected = [&](int from, int to, int t) {
+    bool occ = false, swap = false, parked = false;
+    for (int a = 0; a < n; ++a) {
+      if (!in[a]) continue;
+      const auto& p = paths[a];
+      const int size = static_cast<int>(p.size());
+      if (t < size && p[t] == to) occ = true;
+      if (from != to && t >= 1 && t < size && p[t] == from && p[t - 1] == to) swap = true;
+      if (goals[a] == to && t >= size) parked = true;
+    }
+    return int(occ) + int(swap) + int(parked);
+  };
+  for (int round = 0; round < 200; ++round) {
+    const int a = std::uniform_int_distribution<int>(0, n - 1)(rng);
+    if (in[a] && coin(rng) == 0) {
+      pt.remove(a);
+      in[a] = false;
+    } else {
+      if (in[a]) pt.remove(a);  // before its cells change: the table reads them
+      auto& p = paths[a];
+      p.resize(static_cast<size_t>(len(rng)));
+      for (auto& c : p) c = cell(rng);
+      p.back() = goals[a];
+      pt.insert(a, PathRef{p.data(), static_cast<int32_t>(p.size())});
+      in[a] = true;
+    }
+    for (int t = 1; t <= 10; ++t)
+      for (int from = 0; from < g.cells(); ++from) {
+        const PathTable::StepsFrom s = pt.steps_from(from, t);
+        for (int to = 0; to < g.cells(); ++to) REQUIRE(pt.step_conflicts(s, to) == expected(from, to, t));
+      }
+  }
+}
