@@ -1,7 +1,11 @@
 #pragma once
 // A large array that is written before it is read (no value-initialisation). Natively it
-// is mapped with MAP_POPULATE: faulting in a 100 MB table page by page costs far more than
-// the BFS that fills it on some virtual machines (0.8 s vs 0.08 s for 80 MB measured here).
+// is mapped in huge pages where the kernel allows (MADV_HUGEPAGE) and faulted in for writing
+// at once (MADV_POPULATE_WRITE; older kernels: a write per page): faulting in a 100 MB table
+// page by page costs far more than the BFS that fills it on some virtual machines (0.8 s vs
+// 0.08 s for 80 MB measured on one). MAP_POPULATE, used before, did not spare the faults on
+// this project's current VMs: the first write to 78 MB mapped with it took 90-180 ms, with
+// huge pages and MADV_POPULATE_WRITE 2-8 ms in all (docs/solver.md, "Speed, part 5").
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -26,8 +30,17 @@ class BigBuffer {
     release();
     if (n == 0) return;
 #ifndef __EMSCRIPTEN__
-    void* p = ::mmap(nullptr, n * sizeof(T), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_POPULATE, -1, 0);
+    const size_t bytes = n * sizeof(T);
+    void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (p == MAP_FAILED) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    ::madvise(p, bytes, MADV_HUGEPAGE);  // advice only: refused where huge pages are off
+#endif
+#ifndef MADV_POPULATE_WRITE
+#define MADV_POPULATE_WRITE 23  // Linux 5.14; older kernels refuse it (EINVAL)
+#endif
+    if (::madvise(p, bytes, MADV_POPULATE_WRITE) != 0)
+      for (size_t i = 0; i < bytes; i += 4096) static_cast<volatile char*>(p)[i] = 0;
     data_ = static_cast<T*>(p);
 #else
     data_ = new T[n];
