@@ -179,8 +179,9 @@ void LowLevelSearch::reset(const Grid& g) {
 
 size_t LowLevelSearch::bytes() const {
   size_t b = nodes_.capacity() * sizeof(Node) + open_.capacity() * sizeof(OpenEntry) +
-             rest_.capacity() * sizeof(OpenEntry) + focal_.bytes() + focal128_.bytes() + hash_.capacity() * sizeof(Slot) +
-             (g_count_.capacity() + f_count_.capacity()) * 4 + nodes_hint_.capacity() * sizeof(size_t);
+             rest_.capacity() * sizeof(OpenEntry) + focal_.bytes() + focal128_.bytes() +
+             hash_.capacity() * sizeof(Slot) + (g_count_.capacity() + f_count_.capacity()) * 4 +
+             nodes_hint_.capacity() * sizeof(size_t);
   for (const auto& v : buckets_) b += v.capacity() * sizeof(Waiting) + sizeof(v);
   return b;
 }
@@ -311,7 +312,6 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
   E held[5];
   int n_held = 0;
   bool holding_back = false;
-  auto push_entry = [&](const E& e) { focal.push(e); };  // the first may take the expanded node's place
   auto push_focal = [&](int ni) {
     const Node& n = nodes_[ni];
     E e;
@@ -320,7 +320,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
       held[n_held++] = e;
       return;
     }
-    push_entry(e);
+    focal.push(e);
   };
   auto flush_focal = [&]() {
     holding_back = false;
@@ -328,9 +328,9 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
     int best = 0;
     for (int k = 1; k < n_held; ++k)
       if (FocalAfter{}(held[best], held[k])) best = k;
-    push_entry(held[best]);
+    focal.push(held[best]);  // the first push may take the expanded node's place
     for (int k = 0; k < n_held; ++k)
-      if (k != best) push_entry(held[k]);
+      if (k != best) focal.push(held[k]);
     n_held = 0;
   };
   auto count = [](std::vector<int32_t>& v, int i, int d) {

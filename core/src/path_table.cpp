@@ -80,9 +80,8 @@ int PathTable::agents_visiting_after(int cell, int t) const {
 }
 
 size_t PathTable::bytes() const {
-  size_t b =
-      occ_.size() * sizeof(occ_[0]) + mask_.size() * 8 + (goal_agent_.size() + goal_.size() + parked_from_.size()) * 4 +
-      paths_.size() * sizeof(PathRef);
+  size_t b = occ_.size() * sizeof(occ_[0]) + mask_.size() * 8 +
+             (goal_agent_.size() + goal_.size() + parked_from_.size()) * 4 + paths_.size() * sizeof(PathRef);
   for (auto& v : occ_) b += v.capacity() * sizeof(Occ);
   return b;
 }
