@@ -13,6 +13,9 @@
 
 #ifndef __EMSCRIPTEN__
 #include <sys/mman.h>
+#ifndef MADV_POPULATE_WRITE
+#define MADV_POPULATE_WRITE 23  // Linux 5.14; older kernels refuse it (EINVAL)
+#endif
 #endif
 
 namespace weecbs {
@@ -35,9 +38,6 @@ class BigBuffer {
     if (p == MAP_FAILED) throw std::bad_alloc();
 #ifdef MADV_HUGEPAGE
     ::madvise(p, bytes, MADV_HUGEPAGE);  // advice only: refused where huge pages are off
-#endif
-#ifndef MADV_POPULATE_WRITE
-#define MADV_POPULATE_WRITE 23  // Linux 5.14; older kernels refuse it (EINVAL)
 #endif
     if (::madvise(p, bytes, MADV_POPULATE_WRITE) != 0)
       for (size_t i = 0; i < bytes; i += 4096) static_cast<volatile char*>(p)[i] = 0;

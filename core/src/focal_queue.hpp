@@ -16,52 +16,6 @@
 namespace weecbs {
 
 template <class E, class After>
-void sift_down(std::vector<E>& h, size_t i, After after) {
-  const size_t n = h.size();
-  const E x = h[i];
-  while (true) {
-    const size_t c = 4 * i + 1;
-    if (c >= n) break;
-    size_t best;
-    if (c + 3 < n) {  // the usual case: the best of four as a tournament, no branch on its outcomes
-      const size_t a = c + static_cast<size_t>(after(h[c], h[c + 1]));
-      const size_t b = c + 2 + static_cast<size_t>(after(h[c + 2], h[c + 3]));
-      best = after(h[a], h[b]) ? b : a;
-    } else {
-      best = c;
-      for (size_t k = c + 1; k < n; ++k)
-        if (after(h[best], h[k])) best = k;
-    }
-    if (!after(x, h[best])) break;
-    h[i] = h[best];
-    i = best;
-  }
-  h[i] = x;
-}
-template <class E, class After>
-void sift_up(std::vector<E>& h, size_t i, After after) {
-  const E x = h[i];
-  while (i > 0) {
-    const size_t p = (i - 1) / 4;
-    if (!after(h[p], x)) break;
-    h[i] = h[p];
-    i = p;
-  }
-  h[i] = x;
-}
-template <class E, class After>
-void pop_root(std::vector<E>& h, After after) {
-  h[0] = h.back();
-  h.pop_back();
-  if (!h.empty()) sift_down(h, 0, after);
-}
-template <class E, class After>
-void push_heap4(std::vector<E>& h, const E& e, After after) {
-  h.push_back(e);
-  sift_up(h, h.size() - 1, after);
-}
-
-template <class E, class After>
 class LazyHeap {
  public:
   void clear() { h_.clear(), deferred_ = false; }
@@ -77,12 +31,51 @@ class LazyHeap {
       h_[0] = e;
       sift_down(h_, 0, After{});
     } else {
-      push_heap4(h_, e, After{});
+      h_.push_back(e);
+      sift_up(h_, h_.size() - 1, After{});
     }
   }
   size_t bytes() const { return h_.capacity() * sizeof(E); }
 
  private:
+  static void sift_down(std::vector<E>& h, size_t i, After after) {
+    const size_t n = h.size();
+    const E x = h[i];
+    while (true) {
+      const size_t c = 4 * i + 1;
+      if (c >= n) break;
+      size_t best;
+      if (c + 3 < n) {  // the usual case: the best of four as a tournament, no branch on its outcomes
+        const size_t a = c + static_cast<size_t>(after(h[c], h[c + 1]));
+        const size_t b = c + 2 + static_cast<size_t>(after(h[c + 2], h[c + 3]));
+        best = after(h[a], h[b]) ? b : a;
+      } else {
+        best = c;
+        for (size_t k = c + 1; k < n; ++k)
+          if (after(h[best], h[k])) best = k;
+      }
+      if (!after(x, h[best])) break;
+      h[i] = h[best];
+      i = best;
+    }
+    h[i] = x;
+  }
+  static void sift_up(std::vector<E>& h, size_t i, After after) {
+    const E x = h[i];
+    while (i > 0) {
+      const size_t p = (i - 1) / 4;
+      if (!after(h[p], x)) break;
+      h[i] = h[p];
+      i = p;
+    }
+    h[i] = x;
+  }
+  static void pop_root(std::vector<E>& h, After after) {
+    h[0] = h.back();
+    h.pop_back();
+    if (!h.empty()) sift_down(h, 0, after);
+  }
+
   std::vector<E> h_;
   bool deferred_ = false;
 };
