@@ -10,6 +10,7 @@ add_executable(weecbs-viewer-tests
   test_breakpoints.cpp
   test_files.cpp
   test_headless.cpp
+  test_key_trickle.cpp
   test_lessons.cpp
   test_model.cpp
   test_open.cpp

@@ -90,6 +90,29 @@ export async function waitForState(page, predicateSource, timeout = 10000) {
   return page.evaluate(() => window.weecbsState());
 }
 
+// Focuses the canvas (a click that hits no widget), presses `key` and waits for `predicate`.
+// Playwright's press sends the key's down and up at once; on a loaded machine both arrive
+// within one frame, which the app's key trickle (viewer/platform/key_trickle.hpp) spreads over
+// two frames so the press is not lost.
+export async function pressKey(page, key, predicate, timeout = 10000) {
+  await page.mouse.click(5, 400);
+  await page.keyboard.press(key);
+  return waitForState(page, predicate, timeout);
+}
+
+// Dispatches a key's keydown and keyup in one JavaScript task: SDL queues both before the next
+// frame, every time (a tap shorter than a frame, made deterministic).
+export async function tapWithinFrame(page, key, keyCode) {
+  await page.evaluate(({ key, keyCode }) => {
+    for (const type of ['keydown', 'keyup']) {
+      const e = new KeyboardEvent(type, { key, code: key, bubbles: true, cancelable: true });
+      Object.defineProperty(e, 'keyCode', { get: () => keyCode });
+      Object.defineProperty(e, 'which', { get: () => keyCode });
+      window.dispatchEvent(e);
+    }
+  }, { key, keyCode });
+}
+
 // Waits until the app has drawn `n` more frames than now.
 export async function nextFrames(page, n = 1, timeout = 20000) {
   const f = await page.evaluate(() => window.weecbsState().frame);

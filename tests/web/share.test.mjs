@@ -4,7 +4,7 @@
 // browser opening the same link gets the same tree and node.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { openSession, watchErrors, waitForFrames, waitForState } from './harness.mjs';
+import { openSession, pressKey, watchErrors, waitForFrames, waitForState } from './harness.mjs';
 
 let session, url, browser, page, errors;
 
@@ -40,9 +40,7 @@ test('a link opens the bundled instance solved, at its node', async () => {
 
 test('selecting a node updates the hash', async () => {
   const entries = await page.evaluate(() => history.length);
-  await page.mouse.click(5, 400);  // focus the canvas without hitting a widget
-  await page.keyboard.press('Home');
-  await waitForState(page, 's.run.selected_node === 0');
+  await pressKey(page, 'Home', 's.run.selected_node === 0');
   await page.waitForFunction(() => /[#&]node=0(&|$)/.test(location.hash), null, { timeout: 5000 });
   await page.keyboard.type('n');
   const s = await waitForState(page, 's.run.selected_node !== 0');

@@ -4,7 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { openSession, waitForFrames, waitForState } from './harness.mjs';
+import { openSession, pressKey, tapWithinFrame, waitForFrames, waitForState } from './harness.mjs';
 import { decodePng, drawnStats } from './png.mjs';
 
 let session, url, browser, page, errors;
@@ -44,29 +44,24 @@ test('a click on the canvas opens a bundled instance and solves it', async () =>
   assert.equal(s.error, '');
 });
 
-// Focuses the canvas (a click that hits no widget), presses `key` and waits for `predicate`;
-// again up to 4 times if the state does not follow: on a loaded machine (a full parallel ctest
-// run) a key pressed right after the focusing click was once lost, and the 10 s wait ran out.
-async function pressUntil(key, predicate) {
-  for (let attempt = 1; ; ++attempt) {
-    await page.mouse.click(5, 400);
-    await page.keyboard.press(key);
-    try {
-      return await waitForState(page, predicate, 5000);
-    } catch (e) {
-      if (attempt === 4) throw e;
-      console.log(`key ${key}: no state change after attempt ${attempt}, pressing again`);
-    }
-  }
-}
-
 test('keys step the constraint tree', async () => {
   const before = (await page.evaluate(() => window.weecbsState())).run.selected_node;
-  await pressUntil('Home', 's.run.selected_node === 0');
-  const s = await pressUntil('n', 's.run.selected_node !== 0');
+  await pressKey(page, 'Home', 's.run.selected_node === 0');
+  const s = await pressKey(page, 'n', 's.run.selected_node !== 0');
   assert.notEqual(s.run.selected_node, 0);
-  await pressUntil('Home', 's.run.selected_node === 0');
+  await pressKey(page, 'Home', 's.run.selected_node === 0');
   assert.ok(before >= 0);
+});
+
+test('a key pressed and released between two frames still steps the tree', async () => {
+  // Down and up in one task reach the app in the same frame; ImGui 1.86 keeps key state, so
+  // without the key trickle this press would be lost every time.
+  await pressKey(page, 'End', 's.run.selected_node !== 0');
+  await tapWithinFrame(page, 'Home', 36);
+  await waitForState(page, 's.run.selected_node === 0');
+  await tapWithinFrame(page, 'End', 35);
+  const s = await waitForState(page, 's.run.selected_node !== 0');
+  assert.equal(s.run.result, 'solved');
 });
 
 test('the play button plays the plan', async () => {

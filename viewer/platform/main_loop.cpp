@@ -4,6 +4,7 @@
 #include "frame_stats.hpp"
 #include "frame_time.hpp"
 #include "gl.hpp"
+#include "key_trickle.hpp"
 #include "layout.hpp"
 #include "screenshot.hpp"
 #include "settings.hpp"
@@ -53,6 +54,7 @@ struct Loop {
   int exit_code = 0;
   std::optional<std::string> screenshot_request;  // from Host::request_screenshot
   std::optional<std::string> pushed_link;         // the URL hash last handed to the page
+  KeyTrickle keys;                                // a key's second change of a frame waits
 };
 
 // Static: on the web main() unwinds while the loop keeps running.
@@ -103,8 +105,7 @@ void push_share_link(Loop& l) {
 void step() {
   Loop& l = loop();
   const auto start = std::chrono::steady_clock::now();
-  SDL_Event e;
-  while (SDL_PollEvent(&e)) handle_event(l, e);
+  l.keys.frame(SDL_PollEvent, [&l](const SDL_Event& e) { handle_event(l, e); });
 #ifndef __EMSCRIPTEN__
   // Minimized: nothing to see and no vsync to pace us, so don't spin a core.
   if (!l.config.frames && (SDL_GetWindowFlags(l.window.sdl) & SDL_WINDOW_MINIMIZED)) {
