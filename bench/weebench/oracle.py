@@ -57,6 +57,44 @@ def _key(r):
     return (r["map"], r["scen_index"], int(r["agents"]), r["seed"])
 
 
+# A setting's solver parameters but the seed: settings equal in these differ by seed alone.
+_FAMILY = ("high_level", "low_level", "suboptimality", "r", "wh", "lb_mode", "target_conflicts", "prioritize",
+           "bypass", "target_reasoning", "time_limit")
+
+
+def first_seed(rows):
+    """The rows of the lowest seed in `rows`: one run per setting and instance, the single-run view
+    the goals are judged on."""
+    s0 = min((int(r["seed"]) for r in rows), default=0)
+    return [r for r in rows if int(r["seed"]) == s0]
+
+
+def median_over_seeds(rows, measure="time"):
+    """The settings that ran at several tie-breaking seeds, one row per instance: the run (a real
+    row) of median time (measure="time", unsolved = its limit) or LL nodes ("ll", unsolved = inf)
+    over the seeds, labelled with the setting of the lowest seed. Only the families of settings
+    (equal but for the seed) with the most seeds, and only the instances where each of them has
+    all its seeds. Returns (rows, number of seeds); ([], 1) when no setting ran at several seeds."""
+    fams = {}
+    for r in rows:
+        fams.setdefault(tuple(r.get(c, "") for c in _FAMILY), {}).setdefault(
+            (r["map"], r["scen_index"], int(r["agents"])), []).append(r)
+    n = max((len(runs) for inst in fams.values() for runs in inst.values()), default=1)
+    if n < 2:
+        return [], 1
+    fams = {f: inst for f, inst in fams.items() if any(len(runs) == n for runs in inst.values())}
+    keep = set.intersection(*({k for k, runs in inst.items() if len(runs) == n} for inst in fams.values()))
+    val = _ll if measure == "ll" else _time
+    out = []
+    for inst in fams.values():
+        for k in keep:
+            runs = sorted(inst[k], key=lambda x: int(x["seed"]))
+            label = runs[0]["setting"]
+            runs.sort(key=lambda x: val(x, float(x["time_limit"])))
+            out.append(dict(runs[(n - 1) // 2], setting=label, seed="median"))
+    return out, n
+
+
 def _adaptive_setting(rows):
     return min((r["setting"] for r in rows if r["r"] == "adaptive"), default=None)
 
@@ -152,7 +190,8 @@ def oracle_section(rows, name):
     body, maps_body, base_body = [], [], []
     for ax_key, arows in G.by(rows, lambda r: r["axes"]).items():
         for part, scens in (("report", report), ("train", train)):
-            sel = [r for r in arows if (int(r["scen_index"]) in scens) or (part == "report" and not scens)]
+            every = [r for r in arows if (int(r["scen_index"]) in scens) or (part == "report" and not scens)]
+            sel = first_seed(every)
             found = False
             for measure in ("time", "ll"):
                 c = compare(sel, measure) if sel else None
@@ -170,6 +209,17 @@ def oracle_section(rows, name):
                              ("yes" if all(goals) else "no") if judged else "-"])
             if not found:
                 continue
+            for measure in ("time", "ll"):
+                med, n_seeds = median_over_seeds(every, measure)
+                c = compare(med, measure) if med else None
+                if not c:
+                    continue
+                s = c["solved"]
+                # only the settings that ran at every seed: the oracle is no more than r = 5 here
+                body.append([ax_key.replace(";", ", ") or "-", part,
+                             f"{'runtime' if measure == 'time' else 'LL nodes'}, median of {n_seeds} seeds",
+                             c["n"], f"{c['differ']}: {F.pct(c['wins'])}", f"{s['adaptive']} / {s['r = 5']} / -",
+                             "-", "-", "-", F.num(c["median_r5"]), F.num(c["worst_r5"]), "-", "-"])
             if part == "report":
                 cb = against_baseline(sel)
                 if cb:
@@ -185,6 +235,10 @@ def oracle_section(rows, name):
                                           F.num(cm["worst_r5"]), f"{cm['solved']['adaptive']} / {cm['solved']['r = 5']}"])
     if not body:
         return ["No adaptive and fixed-r rows to compare.", ""]
+    if any("seeds" in b[2] for b in body):
+        out[-2] += (" Rows \"median of N seeds\": the settings that also ran at other tie-breaking seeds (r = 5 and "
+                    "adaptive), per instance the run of median time (or LL nodes) over the seeds; adaptive against "
+                    "r = 5 only, so the oracle columns are empty.")
     out.append(F.table(["axes", "scens", "measure", "instances", "adaptive beats r = 5 (of those differing > 5%)",
                         "solved adaptive / r = 5 / oracle", "median adaptive / oracle", "geo mean adaptive / oracle",
                         "median adaptive / per-map best r", "median adaptive / r = 5", "worst adaptive / r = 5", "oracle's r (instances)",

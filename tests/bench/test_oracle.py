@@ -75,6 +75,26 @@ class Oracle(unittest.TestCase):
         self.assertEqual(oracle.compare(ROWS + focal)["median_oracle"], oracle.compare(ROWS)["median_oracle"])
         self.assertEqual(oracle.compare(ROWS + focal)["best_r"], {1.0: 1, 5.0: 3})
 
+    def test_median_over_seeds(self):
+        # seeds 1 and 2 of r5 and A on instances 1 and 2 (instance 2's r5 lacks seed 2: left out):
+        #   1: r5 1.0, 3.0, 2.0 -> 2.0 (seed 2); A 0.8, 1.2, t/o -> 1.2 (seed 1): A beats r5, 0.6
+        seeds = [dict(row("r5 s1", "5", 1, "solved", 3.0), seed="1"), dict(row("r5 s2", "5", 1, "solved", 2.0), seed="2"),
+                 dict(row("A s1", "adaptive", 1, "solved", 1.2), seed="1"),
+                 dict(row("A s2", "adaptive", 1, "timeout", 10), seed="2"),
+                 dict(row("r5 s1", "5", 2, "solved", 1.0), seed="1"),
+                 dict(row("A s1", "adaptive", 2, "solved", 1.0), seed="1"),
+                 dict(row("A s2", "adaptive", 2, "solved", 1.0), seed="2")]
+        med, n = oracle.median_over_seeds(ROWS + seeds)
+        self.assertEqual(n, 3)
+        self.assertEqual(sorted((r["setting"], r["scen_index"], r["runtime_s"], r["seed"]) for r in med),
+                         [("A", "1", "1.2", "median"), ("r5", "1", "2.0", "median")])
+        c = oracle.compare(med)
+        self.assertEqual((c["n"], c["differ"], c["wins"]), (1, 1, 1.0))
+        self.assertAlmostEqual(c["worst_r5"], 0.6)
+        # the single-run view keeps seed 0 only, as before the seeds ran
+        self.assertEqual(oracle.compare(oracle.first_seed(ROWS + seeds)), oracle.compare(ROWS))
+        self.assertEqual(oracle.median_over_seeds(ROWS), ([], 1))
+
     def test_no_adaptive_rows(self):
         self.assertIsNone(oracle.compare([r for r in ROWS if r["r"] != "adaptive"]))
         self.assertAlmostEqual(oracle.compare(ROWS[:4])["median_oracle"], 0.8)
