@@ -63,14 +63,19 @@ class AdaptiveR {
     const double x = w_so >= 2 ? 1.0 : (w_so - 1) * (w_so - 1);
     return 1 + (w_h - 1) * x;
   }
-  // Below w_so 2, after the root: that w_h scaled by the share of the suboptimality budget the
-  // expanded CT node has left, slack = (w_so * LB - cost) / ((w_so - 1) * LB) in [0, 1], as
-  // 1 + (w_h_root - 1) * slack^kSlackExponent: greedy while the budget lasts, FOCAL by
-  // (c, g + h) as EECBS once the node's cost nears w_so * LB (docs/solver.md, "Adaptive r").
+  // After the root: that w_h scaled by the share of the suboptimality budget the expanded CT
+  // node has left, slack = (w_so * LB - cost) / ((w_so - 1) * LB), as
+  // 1 + (w_h_root - 1) * min(1, slack / full)^kSlackExponent, clamped at 0: greedy while the
+  // budget lasts, FOCAL by (c, g + h) as EECBS once the node's cost nears w_so * LB
+  // (docs/solver.md, "Adaptive r"). full: the slack from which on w_h is the root's, all of
+  // the budget below w_so 2 (where the root's w_h is lowered too), its last quarter from w_so
+  // 2 on (where the root runs at the user's w_h and dense instances end near w_so * LB).
   static constexpr double kSlackExponent = 2;
+  static constexpr double kSlackFullFrom2 = 0.25;
   static double w_h_for_node(double w_h_root, double w_so, double lb, double cost) {
-    if (w_so >= 2 || !(lb > 0)) return w_h_root;
-    const double slack = std::clamp((w_so * lb - cost) / ((w_so - 1) * lb), 0.0, 1.0);
+    if (!(lb > 0) || !(w_so > 1)) return w_h_root;
+    const double full = w_so >= 2 ? kSlackFullFrom2 : 1.0;
+    const double slack = std::clamp((w_so * lb - cost) / ((w_so - 1) * lb) / full, 0.0, 1.0);
     return 1 + (w_h_root - 1) * std::pow(slack, kSlackExponent);
   }
   int best() const { return best_; }

@@ -246,7 +246,14 @@ TEST_CASE("adaptive r: below w_so 2 a CT node's searches scale w_h by the budget
   CHECK(AdaptiveR::w_h_for_node(2.75, 1.5, 1000, 1500) == 1);               // spent
   CHECK(AdaptiveR::w_h_for_node(2.75, 1.5, 1000, 1700) == 1);               // over the bound (not in FOCAL)
   CHECK(AdaptiveR::w_h_for_node(2.75, 1.5, 1000, 900) == Approx(2.75));     // below LB: clamped to 1
-  CHECK(AdaptiveR::w_h_for_node(8, 2, 1000, 1900) == 8);                    // from w_so 2 on: unchanged
+  // from w_so 2 on: the root's w_h until the last quarter of the budget, then down to 1
+  CHECK(AdaptiveR::w_h_for_node(8, 2, 1000, 1100) == 8);
+  CHECK(AdaptiveR::w_h_for_node(8, 2, 1000, 1750) == 8);
+  CHECK(AdaptiveR::w_h_for_node(8, 2, 1000, 1875) == Approx(2.75));  // half the quarter: 1 + 7 / 4
+  CHECK(AdaptiveR::w_h_for_node(8, 2, 1000, 2000) == 1);
+  CHECK(AdaptiveR::w_h_for_node(8, 4, 1000, 3000) == 8);             // w_so 4: slack 1/3
+  CHECK(AdaptiveR::w_h_for_node(8, 4, 1000, 3625) == Approx(2.75));  // slack 1/8
+  CHECK(AdaptiveR::w_h_for_node(1, 1, 1000, 1000) == 1);             // w_so 1: no budget, w_h 1 as given
   CHECK(AdaptiveR::w_h_for_node(2.75, 1.5, 0, 50) == 2.75);                 // no LB yet
 }
 
