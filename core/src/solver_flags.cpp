@@ -66,7 +66,8 @@ const SolverFlag kFlags[] = {
      [](const O& o, std::string& out) { add(out, "-w", num_text(o.policy.w_so)); }},
     {"--r", nullptr, V, FlagValue::Number, "R|adaptive",
      "relative conflict weight for wf (number >= 0 or inf; default inf); adaptive:\nthe solver picks r per low-level "
-     "search, and below w_so 2 a w_h nearer 1 as a CT node spends its budget (docs/solver.md)",
+     "search, and a w_h nearer 1 as a CT node spends its budget\n(below w_so 2 from the root on, from 2 on in its "
+     "last quarter; docs/solver.md)",
      [](F& f, S flag, S v) {
        if (v == "adaptive") {
          f.options.policy.r_adaptive = true;
