@@ -238,7 +238,7 @@ TEST_CASE("adaptive r: the trace records each search's r, file and live, and rou
   for (const TraceSearch& s : focal.searches) REQUIRE((std::isnan(s.r) && std::isnan(s.w_h)));
 }
 
-TEST_CASE("adaptive r: below w_so 2 a CT node's searches scale w_h by the budget the node has left",
+TEST_CASE("adaptive r: a CT node's searches scale w_h by the budget the node has left, below w_so 2 all of it and from 2 on its last quarter",
           "[adaptive]") {
   // slack = (w_so * LB - cost) / ((w_so - 1) * LB); w_h = 1 + (w_h_root - 1) * slack^2
   CHECK(AdaptiveR::w_h_for_node(2.75, 1.5, 1000, 1000) == Approx(2.75));    // the whole budget left
