@@ -88,10 +88,9 @@ def median_over_seeds(rows, measure="time"):
     out = []
     for inst in fams.values():
         for k in keep:
-            runs = sorted(inst[k], key=lambda x: int(x["seed"]))
-            label = runs[0]["setting"]
-            runs.sort(key=lambda x: val(x, float(x["time_limit"])))
-            out.append(dict(runs[(n - 1) // 2], setting=label, seed="median"))
+            label = min(inst[k], key=lambda x: int(x["seed"]))["setting"]
+            m = St.median_run(inst[k], lambda x: val(x, float(x["time_limit"])))
+            out.append(dict(m, setting=label, seed="median"))
     return out, n
 
 

@@ -134,10 +134,14 @@ def median_of_repeats(rows, repeats):
         runs = [r] + [rep[r["run_id"]] for rep in by_id if r["run_id"] in rep]
         if len(runs) > 1:
             n += 1
-            runs.sort(key=lambda x: runtime(x) if is_solved(x) else float(x["time_limit"]))
-            r = runs[(len(runs) - 1) // 2]
+            r = median_run(runs, lambda x: runtime(x) if is_solved(x) else float(x["time_limit"]))
         out.append(r)
     return out, n
+
+
+def median_run(runs, key):
+    """The run (a real row, not a mix) of median key among `runs`, the lower median of an even count."""
+    return sorted(runs, key=key)[(len(runs) - 1) // 2]
 
 
 def work(rows, setting, group):

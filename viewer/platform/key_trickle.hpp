@@ -40,8 +40,7 @@ class KeyTrickle {
           next_.push_back(e);
           return;
         }
-        // A repeat (down while down) changes nothing ImGui sees; only a press or release
-        // counts, but ordering needs every event of a held key to wait, handled above.
+        // An auto-repeat (down while down) leaves the key's state as it is: not a change.
         if (!(e.type == SDL_KEYDOWN && e.key.repeat)) changed_.set(code);
       }
     }
