@@ -88,4 +88,12 @@ int ConstraintTable::holding_time(int goal) const {
   return h;
 }
 
+int ConstraintTable::blocked_from(int cell) const {
+  int b = kInfTime;
+  if (!has_entries(cell)) return b;
+  for (int e = head_[cell]; e >= 0; e = entries_[e].next)
+    if (entries_[e].to < 0 && entries_[e].t1 >= kInfTime) b = std::min(b, entries_[e].t0);
+  return b;
+}
+
 }  // namespace weecbs

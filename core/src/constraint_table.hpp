@@ -37,6 +37,9 @@ class ConstraintTable {
 
   // Earliest time from which the agent may stay at `goal` forever (kInfTime if never).
   int holding_time(int goal) const;
+  // Earliest time from which `cell` is blocked for good (kInfTime if never): another agent
+  // rests there (its LengthMax) or a vertex range without end.
+  int blocked_from(int cell) const;
   int length_min() const { return length_min_; }     // path length must be >= this
   int length_max() const { return length_max_; }     // path length must be <= this
   int max_finite_time() const { return max_time_; }  // latest finite constrained timestep (-1 if none)

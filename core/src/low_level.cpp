@@ -164,6 +164,27 @@ std::string check_policy(const Policy& p) {
   return {};
 }
 
+// The agent's final stay at `goal` begins at some T >= lower > 0 (`lower`: the holding time
+// and the length minimum), entered from a neighbour n at T - 1. If for every neighbour every
+// such step is ruled out, each n being blocked for good from some time on (another agent
+// resting there: target reasoning's LengthMax) and the few steps before that by vertex or edge
+// constraints, no path exists. The search would prove it only by exhausting the space-time
+// graph up to the last constrained timestep: on dense maps 10^5 nodes, again at every sibling
+// CT node that keeps the constraints.
+bool LowLevelSearch::goal_sealed(const ConstraintTable& ct, int goal, int lower) const {
+  constexpr int kWindow = 64;  // longer windows are taken as open
+  const unsigned m = moves_[goal];
+  for (int d = 0; d < 4; ++d) {
+    if (!((m >> d) & 1)) continue;
+    const int n = goal + step_[d];
+    const int until = ct.blocked_from(n);  // n is blocked at every t >= until
+    if (until - lower > kWindow) return false;
+    for (int t = lower - 1; t < until; ++t)
+      if (!ct.vertex_blocked(n, t) && !ct.edge_blocked(n, goal, t + 1)) return false;
+  }
+  return true;
+}
+
 void LowLevelSearch::reset(const Grid& g) {
   grid_ = &g;
   // The grid's neighbours as a bit per direction in Grid::finalize's order (up, down, left,
@@ -289,6 +310,7 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
   const int lower = q.reach_only ? 0 : std::max(holding, ct.length_min());
   const int length_max = q.reach_only ? kInfTime : ct.length_max();
   if (lower > length_max || ct.vertex_blocked(q.start, 0)) return;
+  if (lower > 0 && goal_sealed(ct, goal, lower)) return;
   const int static_ts = std::max(ct.max_finite_time(), pt ? pt->max_arrival() : -1) + 1;
   const bool count_target = q.target_conflicts && pt != nullptr;
   if constexpr (Keys::kWO) std::fill(g_count_.begin(), g_count_.end(), 0);

@@ -94,6 +94,7 @@ class LowLevelSearch {
   void grow_hash();
 
   const Grid* grid_ = nullptr;
+  bool goal_sealed(const ConstraintTable& ct, int goal, int lower) const;
   std::vector<uint8_t> moves_;     // per cell: bit d set if cell + step_[d] is a free neighbour
   int step_[5] = {0, 0, 0, 0, 0};  // cell offset per direction bit; bit 4 (the wait): 0
   std::vector<Node> nodes_;

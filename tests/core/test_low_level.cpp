@@ -4,6 +4,7 @@
 #include <queue>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "deadline.hpp"
 #include "helpers.hpp"
@@ -23,26 +24,31 @@ Grid random_grid(std::mt19937& rng, int w, int h, double p_block) {
 }
 
 // Optimal cost from s to g respecting vertex / edge constraints (times up to horizon), the
-// agent staying at g forever after arrival. Independent plain BFS over (cell, t).
+// agent staying at g forever after arrival, which is at min_arrival or later (its final stay
+// at g begins then: it steps in from a neighbour). Independent plain BFS over (cell, t).
 int constrained_optimum(const Grid& G, int s, int g, const std::set<std::pair<int, int>>& vc,
-                        const std::set<std::tuple<int, int, int>>& ec, int horizon) {
+                        const std::set<std::tuple<int, int, int>>& ec, int horizon, int min_arrival = 0) {
   int last_goal_block = -1;
   for (auto [c, t] : vc)
-    if (c == g) last_goal_block = std::max(last_goal_block, t);
+    if (c == g && t > last_goal_block) last_goal_block = t;
   std::vector<std::vector<char>> seen(horizon + 1, std::vector<char>(G.cells(), 0));
+  std::vector<char> entered(horizon + 1, 0);  // g reached at t from another cell
   if (vc.count({s, 0})) return -1;
   std::vector<int> cur = {s};
   seen[0][s] = 1;
+  entered[0] = s == g;
   for (int t = 0; t <= horizon; ++t) {
     for (int c : cur)
-      if (c == g && t > last_goal_block) return t;
+      if (c == g && t > last_goal_block && t >= min_arrival && (min_arrival == 0 || entered[t])) return t;
     if (t == horizon) break;
     std::vector<int> nxt;
     for (int u : cur) {
       std::vector<int> succ = {u};
       for (int k = G.adj_begin[u]; k < G.adj_begin[u + 1]; ++k) succ.push_back(G.adj[k]);
       for (int v : succ) {
-        if (seen[t + 1][v] || vc.count({v, t + 1}) || (u != v && ec.count({u, v, t + 1}))) continue;
+        if (vc.count({v, t + 1}) || (u != v && ec.count({u, v, t + 1}))) continue;
+        if (v == g && u != g) entered[t + 1] = 1;
+        if (seen[t + 1][v]) continue;
         seen[t + 1][v] = 1;
         nxt.push_back(v);
       }
@@ -182,6 +188,88 @@ TEST_CASE("low level: length constraints", "[ll]") {
   ll.ct.clear();
   ll.ct.add(Constraint::length_max(0, 4, 3), 0);  // arrive by 3: impossible (distance 4)
   REQUIRE(!ll.run(0, 4, p).found);
+}
+
+TEST_CASE("low level: a goal sealed by resting agents fails at once, and only then", "[ll]") {
+  // Cell 2 is the goal; its neighbours 1 and 3 get other agents resting there (LengthMax)
+  // from t = 4 on, and the agent must arrive after t = 5: no step into the goal is left.
+  Grid g = grid_from_rows({"....."});
+  LL ll(g, 2);
+  Policy p;
+  p.w_so = 1;
+  ll.ct.clear();
+  ll.ct.add(Constraint::length_min(0, 2, 5), 0);
+  ll.ct.add(Constraint::length_max(1, 1, 4), 0);
+  ll.ct.add(Constraint::length_max(2, 3, 4), 0);
+  LLResult r = ll.run(0, 2, p);
+  REQUIRE(!r.found);
+  REQUIRE(r.expanded == 0);
+  // Cell 3 rests from t = 6: the step 3 -> 2 at t = 6 is open, and then only that one.
+  ll.ct.clear();
+  ll.ct.add(Constraint::length_min(0, 2, 5), 0);
+  ll.ct.add(Constraint::length_max(1, 1, 4), 0);
+  ll.ct.add(Constraint::length_max(2, 3, 6), 0);
+  r = ll.run(0, 2, p);
+  REQUIRE(r.found);
+  REQUIRE(ll.path.size() == 7);
+  REQUIRE(ll.path[5] == 3);
+  ll.ct.add(Constraint::edge(0, 3, 2, 6), 0);  // ... which an edge constraint closes
+  REQUIRE(!ll.run(0, 2, p).found);
+
+  // Random goals, resting agents around them, length minima, vertex and edge constraints:
+  // found exactly when the space-time BFS finds a path, at the same optimal length at w = 1.
+  std::mt19937 rng(23);
+  int sealed = 0, open = 0, failed = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    Grid G = random_grid(rng, 6, 6, 0.15);
+    std::vector<int> free;
+    for (int c = 0; c < G.cells(); ++c)
+      if (G.free[c]) free.push_back(c);
+    const int s = free[rng() % free.size()], t = free[rng() % free.size()];
+    LL L(G, t);
+    if (s == t || L.dist.of(0)[s] == DistanceTables::kUnreachable) continue;
+    std::set<std::pair<int, int>> vc;
+    std::set<std::tuple<int, int, int>> ec;
+    const int horizon = 90, lmin = 1 + static_cast<int>(rng() % 12);
+    L.ct.clear();
+    L.ct.add(Constraint::length_min(0, t, lmin - 1), 0);
+    for (int k = G.adj_begin[t]; k < G.adj_begin[t + 1]; ++k) {
+      const int n = G.adj[k];
+      if (n == s) continue;
+      if (rng() % 5 != 0) {  // another agent rests at n from t0 on
+        const int t0 = 1 + static_cast<int>(rng() % 14);
+        L.ct.add(Constraint::length_max(1, n, t0), 0);
+        for (int x = t0; x <= horizon; ++x) vc.insert({n, x});
+      }
+      if (rng() % 2 == 0) {
+        const int te = lmin + static_cast<int>(rng() % 4);
+        L.ct.add(Constraint::edge(0, n, t, te), 0);
+        ec.insert({n, t, te});
+      }
+      if (rng() % 2 == 0) {
+        const int tv = lmin - 1 + static_cast<int>(rng() % 4);
+        L.ct.add(Constraint::vertex(0, n, tv), 0);
+        vc.insert({n, tv});
+      }
+    }
+    const int opt = constrained_optimum(G, s, t, vc, ec, horizon, lmin);
+    std::ostringstream os;
+    for (auto [c, x] : vc) os << " v" << c << "@" << x;
+    for (auto [a, b, x] : ec) os << " e" << a << ">" << b << "@" << x;
+    INFO("trial " << trial << " opt " << opt << " s " << s << " t " << t << " lmin " << lmin << os.str());
+    const LLResult res = L.run(s, t, p);
+    REQUIRE(res.found == (opt >= 0));
+    if (res.found) {
+      REQUIRE(static_cast<int>(L.path.size()) - 1 == opt);
+      ++open;
+    } else {
+      ++failed;
+      sealed += res.expanded == 0;
+    }
+  }
+  INFO("open " << open << " failed " << failed << " sealed " << sealed);
+  REQUIRE(open > 50);
+  REQUIRE(sealed > 30);  // the test at the search's start, not the exhaustive search, said so
 }
 
 TEST_CASE("low level: the conflict count steers FOCAL around other paths", "[ll]") {
