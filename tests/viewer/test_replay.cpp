@@ -1,8 +1,8 @@
 // The low-level replay and the linked cursor: selecting a search or a pop moves the CT node,
 // the agent and the plan time; s / j / k step at each level; the heat map equals a recount;
 // the derived trail at a found search's goal pop is the path it returned; every policy's
-// FOCAL key parts add up to the key the trace recorded, and every popped node was inside
-// the focal bound. Traces made by the solver in the test, from maps/ instances.
+// FOCAL key parts (with --r adaptive, each search's own r and w_h) add up to the key the trace
+// recorded, and every popped node was inside the focal bound. Traces made by the solver in the test, from maps/ instances.
 #include "fixtures.hpp"
 #include "model/replay.hpp"
 #include "model/work.hpp"
@@ -141,23 +141,25 @@ TEST_CASE("replay: FOCAL key parts add up to the recorded key, popped nodes were
   const Case cases[] = {{"--high-level eecbs -w 1.2", LowLevelKind::Focal, true},
                         {"--high-level eecbs -w 2 --low-level wf --r 4 --wh 2", LowLevelKind::WF, false},
                         {"--high-level eecbs -w 2 --low-level wf --r inf --wh 4", LowLevelKind::WF, true},
-                        {"--high-level eecbs -w 2 --low-level wo --wh 2", LowLevelKind::WO, true}};
+                        {"--high-level eecbs -w 2 --low-level wo --wh 2", LowLevelKind::WO, true},
+                        // per search r and w_h (the root's w_h 2.75, not the run's 8): search_policy
+                        {"--high-level eecbs -w 1.5 --low-level wf --r adaptive --wh 8", LowLevelKind::WF, false}};
   for (const Case& c : cases) {
     INFO(c.flags);
     auto run = fixtures::solve("gen-random-32x32", c.flags, 20);
     REQUIRE(run);
     const TraceData& d = *run->data;
-    const Policy& p = d.params.solver.policy;
-    REQUIRE(p.kind == c.kind);
+    REQUIRE(d.params.solver.policy.kind == c.kind);
     int64_t pops = 0;
     for (int s : searches_with_pops(d)) {
+      const Policy p = search_policy(d, s);
       double best_so_far = 0;  // wo: g + w_h h is not monotone, F_best can fall; FOCAL keeps what entered
       for (int64_t i = 0; i < recorded_pops(d, s); ++i) {
         const PopView v = pop_view(d, s, i);
         if (p.kind != LowLevelKind::WO && i > 0) CHECK(v.f_best >= best_so_far);  // integer f: F_best only grows
         best_so_far = std::max(best_so_far, v.f_best);
         const KeyParts k = key_parts(p, v);
-        CHECK(k.lexicographic == c.lexicographic);
+        CHECK(k.lexicographic == (c.lexicographic || (p.kind == LowLevelKind::WF && p.r_infinite())));
         CHECK(k.primary == Approx(v.f_focal).margin(1e-3));
         if (!k.lexicographic) CHECK(k.g + k.wh_h + k.wh_r_c == Approx(k.primary).margin(1e-3));
         const double open_key = p.kind == LowLevelKind::WO ? v.g + p.w_h * v.h : v.g + v.h;

@@ -63,6 +63,15 @@ KeyParts key_parts(const Policy& p, const PopView& v) {
   return k;
 }
 
+Policy search_policy(const TraceData& d, int search) {
+  Policy p = d.params.solver.policy;
+  if (search < 0 || search >= static_cast<int>(d.searches.size())) return p;
+  const TraceSearch& s = d.searches[search];
+  if (!std::isnan(s.r)) p.r = s.r;
+  if (!std::isnan(s.w_h)) p.w_h = s.w_h;
+  return p;
+}
+
 std::string focal_order_text(const Policy& p) {
   switch (p.kind) {
     case LowLevelKind::Focal: return "FOCAL by c, then f = g + h, then h";
@@ -92,7 +101,7 @@ void reset(ReplayCache& R, const Run& run, int search) {
     for (const Constraint& c : d.constraints_at(s.node))
       if (c.agent == s.agent && c.type == ConstraintType::Edge) R.edge_cons.push_back(c);
   const int64_t n = recorded_pops(d, search);
-  const Policy& p = d.params.solver.policy;
+  const Policy p = search_policy(d, search);
   const double w_f = p.w_f(), w_h = p.kind == LowLevelKind::Focal ? 1.0 : p.w_h;
   R.bound.resize(static_cast<size_t>(n));
   R.bound_max.resize(static_cast<size_t>(n));

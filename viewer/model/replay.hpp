@@ -47,6 +47,9 @@ struct KeyParts {
   double f_best = 0, w_f = 1, bound = 0;  // focal bound w_f * F_best
   double w_h = 1, r = 0;
 };
+// The policy search `search` ran with: the run's, with the r and w_h the trace recorded for the
+// search (--r adaptive picks r per search, and the rule's w_h; -1 or an older trace: the run's).
+Policy search_policy(const TraceData& d, int search);
 KeyParts key_parts(const Policy& p, const PopView& v);
 std::string focal_order_text(const Policy& p);  // "FOCAL by c, then f = g + h, then h"
 std::string open_key_text(const Policy& p);     // "f = g + h" or "g + w_h h"

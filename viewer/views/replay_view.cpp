@@ -127,7 +127,6 @@ void draw_key_bar(const KeyParts& k, float width) {
 void draw_replay_view(Run& run, ReplayUi& ui) {
   if (!run.data) return;
   const TraceData& d = *run.data;
-  const Policy& pol = d.params.solver.policy;
   const int node = run.cursor.node;
   if (ui.follow && node != ui.followed_node) {
     ui.followed_node = node;
@@ -135,6 +134,7 @@ void draw_replay_view(Run& run, ReplayUi& ui) {
       select_search(run, d.nodes[node].searches.front(), -1);
   }
 
+  const Policy pol = search_policy(d, run.cursor.search);  // --r adaptive: the selected search's r and w_h
   const float left_w = std::max(300.0f, ImGui::GetContentRegionAvail().x * 0.42f);
   ImGui::BeginChild("##replay_left", ImVec2(left_w, 0), false);
   ImGui::TextDisabled("OPEN by %s; %s", open_key_text(pol).c_str(), focal_order_text(pol).c_str());
@@ -184,6 +184,11 @@ void draw_replay_view(Run& run, ReplayUi& ui) {
   ImGui::SameLine();
   ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(agent_color(s.agent)), "search #%d, agent %d", sid, s.agent);
   const int64_t n = recorded_pops(d, sid);
+  if (n == 0 && s.expanded == 0) {  // failed before its first pop: see docs/solver.md, "Low level"
+    ImGui::TextDisabled(s.found ? "0 pops" : "0 pops: no path (start blocked or goal sealed)");
+    ImGui::EndChild();
+    return;
+  }
   if (n == 0) {
     ImGui::TextDisabled("%llu pops, none recorded (the trace's --trace-pops cap)",
                         static_cast<unsigned long long>(s.expanded));
