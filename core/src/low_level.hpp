@@ -92,9 +92,10 @@ class LowLevelSearch {
   void search(const LLQuery& q, const Keys& keys, const Deadline* deadline, Observer* obs);
   [[gnu::always_inline]] int find_or_insert(int t, int cell, unsigned wait_at_goal, int node_if_new, bool& inserted);
   void grow_hash();
+  // No path: every step into the goal from `lower` on is ruled out (low_level.cpp).
+  bool goal_sealed(const ConstraintTable& ct, int goal, int lower) const;
 
   const Grid* grid_ = nullptr;
-  bool goal_sealed(const ConstraintTable& ct, int goal, int lower) const;
   std::vector<uint8_t> moves_;     // per cell: bit d set if cell + step_[d] is a free neighbour
   int step_[5] = {0, 0, 0, 0, 0};  // cell offset per direction bit; bit 4 (the wait): 0
   std::vector<Node> nodes_;

@@ -184,8 +184,8 @@ void draw_replay_view(Run& run, ReplayUi& ui) {
   ImGui::SameLine();
   ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(agent_color(s.agent)), "search #%d, agent %d", sid, s.agent);
   const int64_t n = recorded_pops(d, sid);
-  if (n == 0 && s.expanded == 0) {  // failed before its first pop: see docs/solver.md, "Low level"
-    ImGui::TextDisabled(s.found ? "0 pops" : "0 pops: no path (start blocked or goal sealed)");
+  if (n == 0 && s.expanded == 0) {  // failed before its first pop (a found search pops its start)
+    ImGui::TextDisabled("0 pops: no path (start blocked or goal sealed; docs/solver.md, \"Low level\")");
     ImGui::EndChild();
     return;
   }
