@@ -124,7 +124,7 @@ def cmd_collect(args):
 def cmd_report(args):
     from . import report
     path = report.write(args.csv, args.out, preamble=args.preamble, title=args.title, plots_on=not args.no_plots,
-                        repeats=args.repeats)
+                        repeats=args.repeats, pools=report.parse_pools(args.pool))
     print(f"wrote {path}")
     return 0
 
@@ -251,6 +251,9 @@ def main(argv=None):
     p.add_argument("--repeats", nargs="+", default=[], metavar="CSV",
                    help="the same sweep run again (each CSV one repetition): per run, the tables use the run "
                         "of median time over the CSVs' runs with its run_id")
+    p.add_argument("--pool", action="append", default=[], metavar="LABEL=SWEEP,SWEEP,...",
+                   help="also judge adaptive r once over these oracle sweeps' report scens together (e.g. every "
+                        "held-out set of one rule); repeatable")
     p.set_defaults(fn=cmd_report)
 
     p = sub.add_parser("verify", help="rerun a sample of solved rows; check CT / LL expansions and cost are the same")

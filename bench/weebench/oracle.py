@@ -118,7 +118,7 @@ def compare(rows, measure="time"):
         by.setdefault(_key(r), {})[r["setting"]] = r
     _val = _ll if measure == "ll" else _time
     limit = math.inf if measure == "ll" else max(float(r["time_limit"]) for r in rows)
-    ratios_oracle, ratios_r5, wins, differ = [], [], 0, 0
+    ratios_oracle, ratios_r5, wins, differ, points = [], [], 0, 0, []
     solved = {"adaptive": 0, "r = 5": 0, "oracle": 0}
     best_r = {}
     # per (map, agents): the fixed setting with the least geometric mean time over its instances
@@ -141,6 +141,7 @@ def compare(rows, measure="time"):
         solved["adaptive"] += St.is_solved(got[a_set])
         solved["oracle"] += any(St.is_solved(got.get(s)) for s in fixed)
         ratios_oracle.append(t_a / t_o)
+        points.append((k, t_a, t_fixed[r5] if r5 is not None else math.nan, t_o))
         mb = map_best[(k[0], k[2])]
         ratios_map.append(t_a / t_fixed[mb])
         map_best_r[(k[0], k[2])] = fixed[mb]
@@ -152,11 +153,12 @@ def compare(rows, measure="time"):
                 differ += 1
                 wins += t_a < t5
     n = len(ratios_oracle)
-    return {"n": n, "solved": solved, "differ": differ, "wins": wins / differ if differ else math.nan,
+    return {"n": n, "solved": solved, "differ": differ, "won": wins, "wins": wins / differ if differ else math.nan,
             "median_oracle": St.median(ratios_oracle), "geomean_oracle": St.geomean(ratios_oracle),
             "worst_r5": max(ratios_r5) if ratios_r5 else math.nan, "median_r5": St.median(ratios_r5),
             "best_r": best_r, "adaptive": a_set, "median_map_best": St.median(ratios_map),
-            "map_best_r": map_best_r}
+            "map_best_r": map_best_r, "limit": limit, "n_fixed": len(fixed),
+            "points": points}  # per instance: ((map, scen, agents, seed), adaptive, r = 5, oracle)
 
 
 def against_baseline(rows):
@@ -178,6 +180,135 @@ def against_baseline(rows):
     return c
 
 
+def _beats(c):
+    """'won of differing (share)', the share to a tenth of a percent: the goal's 60% is not rounded up to."""
+    return f"{c['won']} of {c['differ']} ({100 * c['wins']:.1f}%)" if c["differ"] else "0 of 0"
+
+
+def _goal_rows(ax_key, part, every):
+    """The table rows of one axes key and scen part: adaptive against r = 5 and the oracle by runtime and
+    by LL nodes on the single runs (the lowest seed), then by the median over seeds where several ran."""
+    body, sel = [], first_seed(every)
+    for measure in ("time", "ll"):
+        c = compare(sel, measure) if sel else None
+        if not c:
+            continue
+        s = c["solved"]
+        goals = (c["wins"] >= 0.6, s["adaptive"] >= s["r = 5"], c["median_oracle"] <= 1.25, c["worst_r5"] <= 2.0)
+        # the issue's goals are on runtime, at w_so 2 (below it the goal is against the baseline: its own table)
+        judged = part == "report" and measure == "time" and min(float(r["suboptimality"]) for r in sel) >= 2
+        body.append([ax_key.replace(";", ", ") or "-", part, "runtime" if measure == "time" else "LL nodes",
+                     c["n"], _beats(c),
+                     f"{s['adaptive']} / {s['r = 5']} / {s['oracle']}", F.num(c["median_oracle"]),
+                     F.num(c["geomean_oracle"]), F.num(c["median_map_best"]), F.num(c["median_r5"]),
+                     F.num(c["worst_r5"]), ", ".join(f"{F.num(r)}: {n}" for r, n in sorted(c["best_r"].items())),
+                     ("yes" if all(goals) else "no") if judged else "-"])
+    if not body:
+        return []
+    for measure in ("time", "ll"):
+        med, n_seeds = median_over_seeds(every, measure)
+        c = compare(med, measure) if med else None
+        if not c:
+            continue
+        s = c["solved"]
+        # only the settings that ran at every seed: the oracle is no more than r = 5 here
+        body.append([ax_key.replace(";", ", ") or "-", part,
+                     f"{'runtime' if measure == 'time' else 'LL nodes'}, median of {n_seeds} seeds",
+                     c["n"], _beats(c), f"{s['adaptive']} / {s['r = 5']} / -",
+                     "-", "-", "-", F.num(c["median_r5"]), F.num(c["worst_r5"]), "-", "-"])
+    return body
+
+
+GOAL_HEADER = ["axes", "scens", "measure", "instances", "adaptive beats r = 5 (of those differing > 5%)",
+               "solved adaptive / r = 5 / oracle", "median adaptive / oracle", "geo mean adaptive / oracle",
+               "median adaptive / per-map best r", "median adaptive / r = 5", "worst adaptive / r = 5",
+               "oracle's r (instances)", "goals met (>= 60%, solved >=, <= 1.25, <= 2)"]
+
+
+MAP_HEADER = ["axes", "map", "instances", "beats r = 5", "median adaptive / oracle", "median adaptive / per-map best r",
+              "per-map best r (agents: r)", "worst adaptive / r = 5", "solved adaptive / r = 5"]
+
+
+def _map_rows(ax_key, sel):
+    out = []
+    for m in G.maps_in_order(sel):
+        cm = compare([r for r in sel if G.map_name(r) == m])
+        if cm and cm["n"]:
+            mb = ", ".join(f"{a}: {F.num(r)}" for (_, a), r in sorted(cm["map_best_r"].items()))
+            out.append([ax_key.replace(";", ", ") or "-", m, cm["n"], _beats(cm),
+                        F.num(cm["median_oracle"]), F.num(cm["median_map_best"]), mb, F.num(cm["worst_r5"]),
+                        f"{cm['solved']['adaptive']} / {cm['solved']['r = 5']}"])
+    return out
+
+
+BASELINE_INTRO = ("Adaptive against the baseline (report scens; speedup = baseline time / adaptive time over the "
+                  "instances the baseline solved, adaptive charged its time limit where it did not solve; the goal at "
+                  "w_so 1.1 and 1.5: adaptive does not lose, i.e. solves at least as many and has a median speedup >= 1):")
+BASELINE_HEADER = ["axes", "baseline", "instances (baseline solved)", "solved adaptive / baseline",
+                   "baseline solved, adaptive not", "median speedup", "geo mean speedup", "adaptive faster", "does not lose"]
+
+
+def _baseline_rows(ax_key, sel):
+    cb = against_baseline(sel)
+    if not cb:
+        return []
+    return [[ax_key.replace(";", ", ") or "-", cb["baseline"], cb["n"], f"{cb['solved']} / {cb['base_solved']}",
+             cb["lost"], F.num(cb["median"]), F.num(cb["geomean"]), F.pct(cb["faster"]),
+             "yes" if cb["not_lose"] else "no"]]
+
+
+def report_rows(srows, name):
+    """The rows of sweep `name` on its report scens (all scens when it names none)."""
+    scens = _indices(_sweep_doc(name).get("report_scens"))
+    return [r for r in srows if not scens or int(r["scen_index"]) in scens]
+
+
+def pool_rows(by_sweep, label, names):
+    """The report-scen rows of several sweeps as one set (`bench report --pool LABEL=...`); the sweeps
+    must be in the CSVs given and must not share an instance (map, scen, agents)."""
+    missing = [n for n in names if n not in by_sweep]
+    if missing:
+        raise ValueError(f"--pool {label}: no rows of sweep(s) {', '.join(missing)} in the CSVs given")
+    rows, seen = [], {}
+    for n in names:
+        part = report_rows(by_sweep[n], n)
+        for k in sorted({(r["map"], r["scen_index"], r["agents"]) for r in part}):
+            if k in seen:
+                raise ValueError(f"--pool {label}: sweeps {seen[k]} and {n} both ran {k[0]} scen {k[1]} with {k[2]} agents")
+            seen[k] = n
+        rows += part
+    return rows
+
+
+def pooled_section(rows, label, names):
+    """The goals judged once over pool_rows(...): e.g. every held-out set run with one rule."""
+    body, maps_body, base_body = [], [], []
+    for ax_key, arows in G.by(rows, lambda r: r["axes"]).items():
+        body += _goal_rows(ax_key, "report", arows)
+        maps_body += _map_rows(ax_key, first_seed(arows))
+        base_body += _baseline_rows(ax_key, first_seed(arows))
+    n = len({(r["map"], r["scen_index"], r["agents"]) for r in rows})
+    out = [f"## Pooled: {label}", "",
+           f"The report scens of {', '.join(f'`{x}`' for x in names)} as one set ({n} instances), "
+           "judged as each sweep's own rows are (`bench report --pool`).", ""]
+    if not body:
+        return out + ["No adaptive and fixed-r rows to compare.", ""]
+    out += [F.table(GOAL_HEADER, body), ""]
+    if base_body:
+        out += [BASELINE_INTRO, "", F.table(BASELINE_HEADER, base_body), ""]
+    return out + ["Per map:", "", F.table(MAP_HEADER, maps_body), ""]
+
+
+def judged(rows):
+    """Per axes key of `rows` (report scens), compare() of its single runs: what the plots draw."""
+    out = []
+    for ax_key, arows in G.by(rows, lambda r: r["axes"]).items():
+        c = compare(first_seed(arows))
+        if c:
+            out.append((ax_key, c))
+    return out
+
+
 def oracle_section(rows, name):
     doc = _sweep_doc(name)
     train, report = _indices(doc.get("train_scens")), _indices(doc.get("report_scens"))
@@ -191,66 +322,21 @@ def oracle_section(rows, name):
         for part, scens in (("report", report), ("train", train)):
             every = [r for r in arows if (int(r["scen_index"]) in scens) or (part == "report" and not scens)]
             sel = first_seed(every)
-            found = False
-            for measure in ("time", "ll"):
-                c = compare(sel, measure) if sel else None
-                if not c:
-                    continue
-                found = True
-                s = c["solved"]
-                goals = (c["wins"] >= 0.6, s["adaptive"] >= s["r = 5"], c["median_oracle"] <= 1.25, c["worst_r5"] <= 2.0)
-                judged = part == "report" and measure == "time"  # the issue's goals are on runtime
-                body.append([ax_key.replace(";", ", ") or "-", part, "runtime" if measure == "time" else "LL nodes",
-                             c["n"], f"{c['differ']}: {F.pct(c['wins'])}",
-                             f"{s['adaptive']} / {s['r = 5']} / {s['oracle']}", F.num(c["median_oracle"]),
-                             F.num(c["geomean_oracle"]), F.num(c["median_map_best"]), F.num(c["median_r5"]),
-                             F.num(c["worst_r5"]), ", ".join(f"{F.num(r)}: {n}" for r, n in sorted(c["best_r"].items())),
-                             ("yes" if all(goals) else "no") if judged else "-"])
-            if not found:
+            lines = _goal_rows(ax_key, part, every)
+            if not lines:
                 continue
-            for measure in ("time", "ll"):
-                med, n_seeds = median_over_seeds(every, measure)
-                c = compare(med, measure) if med else None
-                if not c:
-                    continue
-                s = c["solved"]
-                # only the settings that ran at every seed: the oracle is no more than r = 5 here
-                body.append([ax_key.replace(";", ", ") or "-", part,
-                             f"{'runtime' if measure == 'time' else 'LL nodes'}, median of {n_seeds} seeds",
-                             c["n"], f"{c['differ']}: {F.pct(c['wins'])}", f"{s['adaptive']} / {s['r = 5']} / -",
-                             "-", "-", "-", F.num(c["median_r5"]), F.num(c["worst_r5"]), "-", "-"])
+            body += lines
             if part == "report":
-                cb = against_baseline(sel)
-                if cb:
-                    base_body.append([ax_key.replace(";", ", ") or "-", cb["baseline"], cb["n"],
-                                      f"{cb['solved']} / {cb['base_solved']}", cb["lost"], F.num(cb["median"]),
-                                      F.num(cb["geomean"]), F.pct(cb["faster"]), "yes" if cb["not_lose"] else "no"])
-                for m in G.maps_in_order(sel):
-                    cm = compare([r for r in sel if G.map_name(r) == m])
-                    if cm:
-                        mb = ", ".join(f"{a}: {F.num(r)}" for (_, a), r in sorted(cm["map_best_r"].items()))
-                        maps_body.append([ax_key.replace(";", ", ") or "-", m, cm["n"], F.pct(cm["wins"]), F.num(cm["median_oracle"]),
-                                          F.num(cm["median_map_best"]), mb,
-                                          F.num(cm["worst_r5"]), f"{cm['solved']['adaptive']} / {cm['solved']['r = 5']}"])
+                base_body += _baseline_rows(ax_key, sel)
+                maps_body += _map_rows(ax_key, sel)
     if not body:
         return ["No adaptive and fixed-r rows to compare.", ""]
     if any("seeds" in b[2] for b in body):
         out[-2] += (" Rows \"median of N seeds\": the settings that also ran at other tie-breaking seeds (r = 5 and "
                     "adaptive), per instance the run of median time (or LL nodes) over the seeds; adaptive against "
                     "r = 5 only, so the oracle columns are empty.")
-    out.append(F.table(["axes", "scens", "measure", "instances", "adaptive beats r = 5 (of those differing > 5%)",
-                        "solved adaptive / r = 5 / oracle", "median adaptive / oracle", "geo mean adaptive / oracle",
-                        "median adaptive / per-map best r", "median adaptive / r = 5", "worst adaptive / r = 5", "oracle's r (instances)",
-                        "goals met (>= 60%, solved >=, <= 1.25, <= 2)"], body))
+    out.append(F.table(GOAL_HEADER, body))
     if base_body:
-        out += ["", "Adaptive against the baseline (report scens; speedup = baseline time / adaptive time over the "
-                "instances the baseline solved, adaptive charged its time limit where it did not solve; the goal at "
-                "w_so 1.1 and 1.5: adaptive does not lose, i.e. solves at least as many and has a median speedup >= 1):", "",
-                F.table(["axes", "baseline", "instances (baseline solved)", "solved adaptive / baseline",
-                         "baseline solved, adaptive not", "median speedup", "geo mean speedup", "adaptive faster",
-                         "does not lose"], base_body)]
-    out += ["", "Per map (report scens):", "",
-            F.table(["axes", "map", "instances", "beats r = 5", "median adaptive / oracle", "median adaptive / per-map best r",
-                     "per-map best r (agents: r)", "worst adaptive / r = 5",
-                     "solved adaptive / r = 5"], maps_body), ""]
+        out += ["", BASELINE_INTRO, "", F.table(BASELINE_HEADER, base_body)]
+    out += ["", "Per map (report scens):", "", F.table(MAP_HEADER, maps_body), ""]
     return out

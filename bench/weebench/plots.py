@@ -1,5 +1,5 @@
-"""PNG plots (matplotlib, headless): speedup and success rate against agents per map, and
-low-level nodes per call against CT nodes."""
+"""PNG plots (matplotlib, headless): speedup and success rate against agents per map,
+low-level nodes per call against CT nodes, and adaptive r against r = 5 and the oracle."""
 import io
 import math
 from collections import defaultdict
@@ -237,3 +237,48 @@ def grid_heatmap(cells, r_values, wh_values, path, title):
         ax.set_ylabel("r", fontsize=8)
         ax.set_title(m, fontsize=9)
     return _finish_map_grid(plt, fig, axs, len(maps), nr, nc, path, title, colorbar=(im, "median speedup"))
+
+
+def oracle_scatter(c, path, title):
+    """Adaptive r per instance (oracle.compare's points, one axes key): left, its runtime against
+    r = 5's (log-log; the diagonal and the 5% band around it; unsolved runs at the time limit,
+    drawn as crosses); right, the share of instances within x times the oracle's runtime, for
+    adaptive and for r = 5. False when there is nothing to draw (no r = 5, or no other fixed r)."""
+    pts = [p for p in (c or {}).get("points", []) if not math.isnan(p[2])]
+    if not pts or c["n_fixed"] < 2:
+        return False
+    plt = _plt()
+    limit = c["limit"]
+    fig, (ax, cdf) = plt.subplots(1, 2, figsize=(10, 4.2))
+    maps = G.maps_in_order([{"map": p[0][0]} for p in pts])
+    color = {m: "C%d" % (i % 10) for i, m in enumerate(maps)}
+    for m in maps:
+        mp = [p for p in pts if G.map_name({"map": p[0][0]}) == m]
+        done = [p for p in mp if p[1] < limit and p[2] < limit]
+        out = [p for p in mp if p[1] >= limit or p[2] >= limit]
+        ax.scatter([p[2] for p in done], [p[1] for p in done], s=18, color=color[m], label=m)
+        if out:
+            ax.scatter([p[2] for p in out], [p[1] for p in out], s=30, marker="x", color=color[m])
+    lo = min(min(p[1], p[2]) for p in pts) / 1.5
+    hi = max(max(p[1], p[2]) for p in pts) * 1.5
+    ax.plot([lo, hi], [lo, hi], color="k", lw=0.8)
+    ax.fill_between([lo, hi], [lo / 1.05, hi / 1.05], [lo * 1.05, hi * 1.05], color="k", alpha=0.08, lw=0)
+    ax.set(xscale="log", yscale="log", xlim=(lo, hi), ylim=(lo, hi), xlabel="r = 5 runtime s",
+           ylabel="adaptive runtime s")
+    ax.text(0.03, 0.97, f"below the diagonal: adaptive faster\ncrosses: a timeout (at {limit:g} s)",
+            transform=ax.transAxes, va="top", fontsize=7)
+    ax.legend(fontsize=7, loc="lower right")
+    for idx, label, style in ((1, "adaptive", "-"), (2, "r = 5", "--")):
+        ratios = sorted(p[idx] / p[3] for p in pts)
+        xs = [min(1.0, ratios[0])] + ratios
+        ys = [0.0] + [(i + 1) / len(ratios) for i in range(len(ratios))]
+        cdf.step(xs, ys, where="post", ls=style, label=label)
+    cdf.set(xscale="log", xlabel="runtime / oracle's (best fixed r per instance)", ylabel="share of instances",
+            ylim=(0, 1.02))
+    cdf.grid(alpha=0.3)
+    cdf.legend(fontsize=8, loc="lower right")
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    _save(fig, path)
+    plt.close(fig)
+    return True

@@ -312,7 +312,31 @@ def sweep_titles():
     return out
 
 
-def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on=True, repeats=()):
+def _oracle_plots(rows, out_dir, stem, title):
+    """Adaptive against r = 5 and the oracle, one PNG per axes key (e.g. per w_so); Markdown image lines."""
+    judged = OR.judged(rows)
+    out = []
+    for ax_key, c in judged:
+        fn = f"{_slug(stem)}-oracle" + (f"-{_slug(ax_key)}" if len(judged) > 1 else "") + ".png"
+        cap = "adaptive against r = 5 and the oracle per instance" + (f" ({ax_key.replace(';', ', ')})" if ax_key else "")
+        if PL.oracle_scatter(c, os.path.join(out_dir, fn), f"{title}: {cap}"):
+            out.append(f"![{title}: {cap}]({fn})")
+    return out
+
+
+def parse_pools(specs):
+    """`--pool LABEL=SWEEP,SWEEP,...` values as (label, [sweep names]); ValueError on a malformed one."""
+    out = []
+    for spec in specs:
+        label, eq, names = spec.partition("=")
+        names = [n.strip() for n in names.split(",") if n.strip()]
+        if not eq or not label.strip() or not names:
+            raise ValueError(f"--pool {spec!r}: expected LABEL=SWEEP,SWEEP,...")
+        out.append((label.strip(), names))
+    return out
+
+
+def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on=True, repeats=(), pools=()):
     rows = csvlog.read_many(csv_paths)
     if not rows:
         raise ValueError("no rows in " + ", ".join(csv_paths))
@@ -359,7 +383,15 @@ def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on
             if kind == "success" and PL.metric_vs_agents(srows, os.path.join(out_dir, f"{_slug(name)}-ctnodes.png"),
                                                          f"{name}: CT nodes", St.ct_nodes, "CT nodes + bypasses"):
                 figs.append((f"{_slug(name)}-ctnodes.png", "CT nodes against agents (Fig 5)"))
-            md += [f"![{name}: {cap}]({fn})" for fn, cap in figs] + [""]
+            md += [f"![{name}: {cap}]({fn})" for fn, cap in figs]
+            if kind == "oracle":
+                md += _oracle_plots(OR.report_rows(srows, name), out_dir, name, name)
+            md += [""]
+    for label, names in pools:
+        prows = OR.pool_rows(by_sweep, label, names)
+        md += OR.pooled_section(prows, label, names)
+        if plots_on:
+            md += _oracle_plots(prows, out_dir, "pooled-" + label, f"pooled: {label}") + [""]
     md += reference_section(by_sweep)
     path = os.path.join(out_dir, "README.md")
     write_atomic(path, "\n".join(md) + "\n")

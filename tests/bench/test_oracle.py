@@ -9,7 +9,8 @@ from weebench import columns, oracle, report
 def row(setting, r, scen, status, runtime, agents=10):
     x = dict.fromkeys(columns.ALL, "")
     x.update({"setting": setting, "r": r, "map": "m.map", "scen_index": str(scen), "agents": str(agents), "seed": "0",
-              "status": status, "runtime_s": str(runtime), "time_limit": "10", "axes": "suboptimality=2"})
+              "status": status, "runtime_s": str(runtime), "time_limit": "10", "axes": "suboptimality=2",
+              "suboptimality": "2"})
     return x
 
 
@@ -32,7 +33,7 @@ class Oracle(unittest.TestCase):
     def test_hand_computed(self):
         c = oracle.compare(ROWS)
         self.assertEqual(c["n"], 4)
-        self.assertEqual(c["differ"], 3)
+        self.assertEqual((c["differ"], c["won"]), (3, 2))
         self.assertAlmostEqual(c["wins"], 2 / 3)
         self.assertEqual(c["solved"], {"adaptive": 3, "r = 5": 4, "oracle": 4})
         self.assertAlmostEqual(c["median_oracle"], (1.02 + 1.5) / 2)
@@ -94,6 +95,33 @@ class Oracle(unittest.TestCase):
         # the single-run view keeps seed 0 only, as before the seeds ran
         self.assertEqual(oracle.compare(oracle.first_seed(ROWS + seeds)), oracle.compare(ROWS))
         self.assertEqual(oracle.median_over_seeds(ROWS), ([], 1))
+
+    def test_pooled(self):
+        # two sets of the same settings on other scens: pooled, the goals are judged over both at once
+        rows = [dict(r, ll_expanded=str(float(r["runtime_s"]) * 1000)) for r in ROWS]
+        a = [dict(r, sweep="set-a") for r in rows[:8]]  # instances 1-2: adaptive beats r5 on both
+        b = [dict(r, sweep="set-b") for r in rows[8:]]  # instances 3-4: a tie and a loss
+        by = {"set-a": a, "set-b": b}
+        md = "\n".join(oracle.pooled_section(oracle.pool_rows(by, "both sets", ["set-a", "set-b"]), "both sets",
+                                              ["set-a", "set-b"]))
+        self.assertIn("## Pooled: both sets", md)
+        self.assertIn("(4 instances)", md)
+        runtime = next(line for line in md.splitlines() if "| runtime |" in line)
+        self.assertIn("| 4 | 2 of 3 (66.7%) | 3 / 4 / 4 |", runtime)  # as oracle.compare(ROWS) above
+        self.assertTrue(runtime.endswith("| no |"))  # solves fewer than r5, worst 10x
+        self.assertIn("| m | 4 | 2 of 3 (66.7%) |", md)  # the per-map table
+        # below w_so 2 the goal is against the baseline, not r = 5: no verdict in this table
+        low = [dict(r, suboptimality="1.5", axes="suboptimality=1.5") for r in a]
+        md = "\n".join(oracle.pooled_section(oracle.pool_rows({"low": low}, "low", ["low"]), "low", ["low"]))
+        self.assertTrue(next(line for line in md.splitlines() if "| runtime |" in line).endswith("| - |"))
+        with self.assertRaisesRegex(ValueError, "no rows of sweep"):
+            oracle.pool_rows(by, "x", ["set-a", "set-c"])
+        with self.assertRaisesRegex(ValueError, "both ran m.map scen 1"):
+            oracle.pool_rows({"set-a": a, "set-b": a}, "x", ["set-a", "set-b"])
+        self.assertEqual(report.parse_pools(["p=set-a, set-b"]), [("p", ["set-a", "set-b"])])
+        for bad in ("set-a,set-b", "p=", "=set-a"):
+            with self.assertRaises(ValueError):
+                report.parse_pools([bad])
 
     def test_no_adaptive_rows(self):
         self.assertIsNone(oracle.compare([r for r in ROWS if r["r"] != "adaptive"]))
