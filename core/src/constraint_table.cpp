@@ -29,6 +29,7 @@ void ConstraintTable::clear() {
   length_max_ = kInfTime;
   max_time_ = -1;
   count_ = 0;
+  forever_ = 0;
 }
 
 void ConstraintTable::push(int cell, Entry e) {
@@ -43,6 +44,7 @@ void ConstraintTable::push(int cell, Entry e) {
 void ConstraintTable::add_vertex_range(int cell, int t0, int t1) {
   push(cell, Entry{t0, t1, -1, -1});
   max_time_ = std::max(max_time_, t1 >= kInfTime ? t0 : t1);
+  forever_ += t1 >= kInfTime;
 }
 
 void ConstraintTable::add_edge(int from, int to, int t) {

@@ -40,6 +40,7 @@ class ConstraintTable {
   // Earliest time from which `cell` is blocked for good (kInfTime if never): another agent
   // rests there (its LengthMax) or a vertex range without end.
   int blocked_from(int cell) const;
+  bool any_blocked_for_good() const { return forever_ > 0; }  // some cell's blocked_from is finite
   int length_min() const { return length_min_; }     // path length must be >= this
   int length_max() const { return length_max_; }     // path length must be <= this
   int max_finite_time() const { return max_time_; }  // latest finite constrained timestep (-1 if none)
@@ -64,6 +65,7 @@ class ConstraintTable {
   int length_max_ = kInfTime;
   int max_time_ = -1;
   int count_ = 0;
+  int forever_ = 0;  // vertex ranges without end
 };
 
 }  // namespace weecbs

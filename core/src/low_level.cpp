@@ -185,6 +185,50 @@ bool LowLevelSearch::goal_sealed(const ConstraintTable& ct, int goal, int lower)
   return true;
 }
 
+// The cells reachable from the goal without entering a cell that is blocked for good (another
+// agent resting there from some time on, or a vertex range without end) form a region P. If P
+// is small (at most kPocket cells) and holds no start, it is a pocket walled off by such cells,
+// all of them blocked from T (the latest of their times) on. From T on the agent cannot cross
+// the wall and must end at the goal, so at T it is inside P already; by the triangle inequality
+// on the distances to the goal it needs at least h[start] - max over P of h steps to get there.
+// If that is more than T, no path exists. The search would prove it only by exhausting the
+// (cell, t) states up to the last constrained timestep: on den312d 10^5 nodes, again at every
+// CT node that keeps the wall (a ping-pong of target conflicts closes it a step earlier each
+// time). Sound: it answers "no path" only when none exists; vertex and edge constraints on the
+// way are ignored, which only makes P easier to reach.
+bool LowLevelSearch::pocket_sealed(const ConstraintTable& ct, int start, int goal, const uint16_t* h) {
+  constexpr size_t kPocket = 256;  // larger regions are taken as open
+  if (ct.blocked_from(goal) < kInfTime) return false;  // the holding time covers the goal itself
+  if (++pocket_stamp_ == 0) {  // wrapped: clear for real once
+    std::fill(pocket_mark_.begin(), pocket_mark_.end(), 0);
+    pocket_stamp_ = 1;
+  }
+  pocket_.clear();
+  pocket_.push_back(goal);
+  pocket_mark_[goal] = pocket_stamp_;
+  int wall = -1, h_max = 0;
+  for (size_t i = 0; i < pocket_.size(); ++i) {
+    const int c = pocket_[i];
+    if (c == start) return false;
+    h_max = std::max<int>(h_max, h[c]);
+    const unsigned m = moves_[c];
+    for (int d = 0; d < 4; ++d) {
+      if (!((m >> d) & 1)) continue;
+      const int n = c + step_[d];
+      if (pocket_mark_[n] == pocket_stamp_) continue;
+      pocket_mark_[n] = pocket_stamp_;
+      const int b = ct.blocked_from(n);
+      if (b < kInfTime) {
+        wall = std::max(wall, b);
+        continue;
+      }
+      if (pocket_.size() == kPocket) return false;
+      pocket_.push_back(n);
+    }
+  }
+  return wall >= 0 && static_cast<int>(h[start]) - h_max > wall;
+}
+
 void LowLevelSearch::reset(const Grid& g) {
   grid_ = &g;
   // The grid's neighbours as a bit per direction in Grid::finalize's order (up, down, left,
@@ -192,6 +236,9 @@ void LowLevelSearch::reset(const Grid& g) {
   const int w = g.width;
   step_[0] = -w, step_[1] = w, step_[2] = -1, step_[3] = 1;
   moves_.assign(static_cast<size_t>(g.cells()), 0);
+  pocket_mark_.assign(static_cast<size_t>(g.cells()), 0);
+  pocket_stamp_ = 0;
+  pocket_.reserve(260);
   for (int c = 0; c < g.cells(); ++c)
     for (int k = g.adj_begin[c]; k < g.adj_begin[c + 1]; ++k)
       for (int d = 0; d < 4; ++d)
@@ -202,7 +249,7 @@ size_t LowLevelSearch::bytes() const {
   size_t b = nodes_.capacity() * sizeof(Node) + open_.capacity() * sizeof(OpenEntry) +
              rest_.capacity() * sizeof(OpenEntry) + focal_.bytes() + focal128_.bytes() +
              hash_.capacity() * sizeof(Slot) + (g_count_.capacity() + f_count_.capacity()) * 4 +
-             nodes_hint_.capacity() * sizeof(size_t);
+             nodes_hint_.capacity() * sizeof(size_t) + pocket_mark_.capacity() * 4 + pocket_.capacity() * 4;
   for (const auto& v : buckets_) b += v.capacity() * sizeof(Waiting) + sizeof(v);
   return b;
 }
@@ -490,6 +537,10 @@ void LowLevelSearch::search(const LLQuery& q, const Keys& K, const Deadline* dea
         R.aborted = true;
         return;
       }
+      // A search this long may be one that cannot succeed: the pocket test, once (its BFS of up
+      // to 256 cells would cost the many short searches more than it saves).
+      if (R.expanded == 1024 && !q.reach_only && ct.any_blocked_for_good() && pocket_sealed(ct, q.start, goal, htab))
+        return;
       if (nodes_.size() > q.max_nodes) {
         R.aborted = R.out_of_memory = true;
         return;

@@ -94,6 +94,12 @@ class LowLevelSearch {
   void grow_hash();
   // No path: every step into the goal from `lower` on is ruled out (low_level.cpp).
   bool goal_sealed(const ConstraintTable& ct, int goal, int lower) const;
+  // No path: the goal lies in a small pocket walled off for good by resting agents, which the
+  // agent cannot reach before the wall closes (low_level.cpp).
+  bool pocket_sealed(const ConstraintTable& ct, int start, int goal, const uint16_t* h);
+  std::vector<int32_t> pocket_;        // its cells, in BFS order
+  std::vector<uint32_t> pocket_mark_;  // per cell: == pocket_stamp_ once seen by this test
+  uint32_t pocket_stamp_ = 0;
 
   const Grid* grid_ = nullptr;
   std::vector<uint8_t> moves_;     // per cell: bit d set if cell + step_[d] is a free neighbour

@@ -272,6 +272,74 @@ TEST_CASE("low level: a goal sealed by resting agents fails at once, and only th
   REQUIRE(sealed > 30);  // the test at the search's start, not the exhaustive search, said so
 }
 
+TEST_CASE("low level: a goal in a pocket walled off too early fails after 1024 pops, and only then", "[ll]") {
+  // A 12 x 12 room; the goal (0, 13) lies behind the corridor cell (0, 12), where another agent
+  // rests from t = T on. From (11, 0) the goal is 24 steps away: the agent must pass the
+  // corridor cell at t <= 23 and T - 1 at the latest.
+  std::vector<std::string> rows(12, std::string(12, '.') + "@@");
+  rows[0] = std::string(14, '.');
+  Grid g = grid_from_rows(rows);
+  const int goal = 13, corridor = 12, start = 11 * 14;
+  LL ll(g, goal);
+  Policy p;
+  p.w_so = 1;
+  for (int T : {20, 23, 24, 30}) {
+    ll.ct.clear();
+    ll.ct.add(Constraint::length_max(1, corridor, T), 0);
+    const LLResult r = ll.run(start, goal, p);
+    INFO("T " << T);
+    REQUIRE(r.found == (T >= 24));
+    if (r.found) REQUIRE(ll.path.size() == 25);
+    // the room's (cell, t) states up to T number more than 2,000: the pocket test stopped it
+    if (!r.found) REQUIRE(r.expanded == 1024);
+  }
+
+  // Random rooms with resting agents near the goal: found exactly when the space-time BFS finds a
+  // path, at its optimal length at w = 1; some of the failures are the pocket test's.
+  std::mt19937 rng(41);
+  int open = 0, failed = 0, caught = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    Grid G = random_grid(rng, 12, 12, 0.3);
+    std::vector<int> free;
+    for (int c = 0; c < G.cells(); ++c)
+      if (G.free[c]) free.push_back(c);
+    const int s = free[rng() % free.size()], t = free[rng() % free.size()];
+    LL L(G, t);
+    const uint16_t* h = L.dist.of(0);
+    if (s == t || h[s] == DistanceTables::kUnreachable) continue;
+    std::vector<int> near;  // cells 1-3 steps from the goal, not the start
+    for (int c : free)
+      if (c != s && h[c] >= 1 && h[c] <= 3) near.push_back(c);
+    std::set<std::pair<int, int>> vc;
+    const int horizon = 140;
+    L.ct.clear();
+    const int walls = 1 + static_cast<int>(rng() % 5);
+    for (int k = 0; k < walls && !near.empty(); ++k) {
+      const int n = near[rng() % near.size()];
+      const int t0 = 1 + static_cast<int>(rng() % 24);
+      L.ct.add(Constraint::length_max(1 + k, n, t0), 0);  // another agent rests at n from t0 on
+      for (int x = t0; x <= horizon; ++x) vc.insert({n, x});
+    }
+    const int opt = constrained_optimum(G, s, t, vc, {}, horizon);
+    std::ostringstream os;
+    for (auto [c, x] : vc)
+      if (!vc.count({c, x - 1})) os << " rest " << c << "@" << x;
+    INFO("trial " << trial << " opt " << opt << " s " << s << " t " << t << os.str());
+    const LLResult res = L.run(s, t, p);
+    REQUIRE(res.found == (opt >= 0));
+    if (res.found) {
+      REQUIRE(static_cast<int>(L.path.size()) - 1 == opt);
+      ++open;
+    } else {
+      ++failed;
+      caught += res.expanded == 1024;
+    }
+  }
+  INFO("open " << open << " failed " << failed << " caught " << caught);
+  REQUIRE(open > 1000);
+  REQUIRE(caught > 20);
+}
+
 TEST_CASE("low level: the conflict count steers FOCAL around other paths", "[ll]") {
   // Two rows; another agent walks along the top row. An equally short path uses the bottom row.
   Grid g = grid_from_rows({".....", "....."});
