@@ -277,7 +277,8 @@ def oracle_scatter(c, path, title):
             ylim=(0, 1.02))
     cdf.grid(alpha=0.3)
     cdf.legend(fontsize=8, loc="lower right")
-    fig.suptitle(title, fontsize=10)
+    import textwrap
+    fig.suptitle("\n".join(textwrap.wrap(title, 110)), fontsize=9)
     fig.tight_layout()
     _save(fig, path)
     plt.close(fig)

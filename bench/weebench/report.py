@@ -387,11 +387,11 @@ def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on
             if kind == "oracle":
                 md += _oracle_plots(OR.report_rows(srows, name), out_dir, name, name)
             md += [""]
-    for label, names in pools:
+    for k, (label, names) in enumerate(pools, 1):
         prows = OR.pool_rows(by_sweep, label, names)
         md += OR.pooled_section(prows, label, names)
         if plots_on:
-            md += _oracle_plots(prows, out_dir, "pooled-" + label, f"pooled: {label}") + [""]
+            md += _oracle_plots(prows, out_dir, f"pooled-{k}", f"pooled: {label}") + [""]
     md += reference_section(by_sweep)
     path = os.path.join(out_dir, "README.md")
     write_atomic(path, "\n".join(md) + "\n")
