@@ -82,6 +82,24 @@ struct LL {
   std::vector<int32_t> path;
 };
 
+// One random trial's search against the BFS optimum `opt` (-1: no path): found exactly when the
+// BFS finds a path, at its length (w = 1). Failures that ended after exactly `early` expansions
+// are counted apart: a pruning test, not the exhaustive search, said "no path".
+struct Tally {
+  int open = 0, failed = 0, early = 0;
+};
+void check_against_bfs(LL& L, int s, int t, const Policy& p, int opt, uint64_t early, Tally& n) {
+  const LLResult res = L.run(s, t, p);
+  REQUIRE(res.found == (opt >= 0));
+  if (res.found) {
+    REQUIRE(static_cast<int>(L.path.size()) - 1 == opt);
+    ++n.open;
+  } else {
+    ++n.failed;
+    n.early += res.expanded == early;
+  }
+}
+
 std::vector<Policy> policies(double w) {
   std::vector<Policy> out;
   Policy p;
@@ -219,7 +237,7 @@ TEST_CASE("low level: a goal sealed by resting agents fails at once, and only th
   // Random goals, resting agents around them, length minima, vertex and edge constraints:
   // found exactly when the space-time BFS finds a path, at the same optimal length at w = 1.
   std::mt19937 rng(23);
-  int sealed = 0, open = 0, failed = 0;
+  Tally tally;
   for (int trial = 0; trial < 600; ++trial) {
     Grid G = random_grid(rng, 6, 6, 0.15);
     std::vector<int> free;
@@ -257,19 +275,11 @@ TEST_CASE("low level: a goal sealed by resting agents fails at once, and only th
     for (auto [c, x] : vc) os << " v" << c << "@" << x;
     for (auto [a, b, x] : ec) os << " e" << a << ">" << b << "@" << x;
     INFO("trial " << trial << " opt " << opt << " s " << s << " t " << t << " lmin " << lmin << os.str());
-    const LLResult res = L.run(s, t, p);
-    REQUIRE(res.found == (opt >= 0));
-    if (res.found) {
-      REQUIRE(static_cast<int>(L.path.size()) - 1 == opt);
-      ++open;
-    } else {
-      ++failed;
-      sealed += res.expanded == 0;
-    }
+    check_against_bfs(L, s, t, p, opt, 0, tally);
   }
-  INFO("open " << open << " failed " << failed << " sealed " << sealed);
-  REQUIRE(open > 50);
-  REQUIRE(sealed > 30);  // the test at the search's start, not the exhaustive search, said so
+  INFO("open " << tally.open << " failed " << tally.failed << " sealed " << tally.early);
+  REQUIRE(tally.open > 50);
+  REQUIRE(tally.early > 30);  // the test at the search's start, not the exhaustive search, said so
 }
 
 TEST_CASE("low level: a goal in a pocket walled off too early fails after 1024 pops, and only then", "[ll]") {
@@ -297,7 +307,7 @@ TEST_CASE("low level: a goal in a pocket walled off too early fails after 1024 p
   // Random rooms with resting agents near the goal: found exactly when the space-time BFS finds a
   // path, at its optimal length at w = 1; some of the failures are the pocket test's.
   std::mt19937 rng(41);
-  int open = 0, failed = 0, caught = 0;
+  Tally tally;
   for (int trial = 0; trial < 1500; ++trial) {
     Grid G = random_grid(rng, 12, 12, 0.3);
     std::vector<int> free;
@@ -325,19 +335,11 @@ TEST_CASE("low level: a goal in a pocket walled off too early fails after 1024 p
     for (auto [c, x] : vc)
       if (!vc.count({c, x - 1})) os << " rest " << c << "@" << x;
     INFO("trial " << trial << " opt " << opt << " s " << s << " t " << t << os.str());
-    const LLResult res = L.run(s, t, p);
-    REQUIRE(res.found == (opt >= 0));
-    if (res.found) {
-      REQUIRE(static_cast<int>(L.path.size()) - 1 == opt);
-      ++open;
-    } else {
-      ++failed;
-      caught += res.expanded == 1024;
-    }
+    check_against_bfs(L, s, t, p, opt, 1024, tally);
   }
-  INFO("open " << open << " failed " << failed << " caught " << caught);
-  REQUIRE(open > 1000);
-  REQUIRE(caught > 20);
+  INFO("open " << tally.open << " failed " << tally.failed << " caught " << tally.early);
+  REQUIRE(tally.open > 1000);
+  REQUIRE(tally.early > 20);
 }
 
 TEST_CASE("low level: the conflict count steers FOCAL around other paths", "[ll]") {
