@@ -299,7 +299,7 @@ def pooled_section(rows, label, names):
     return out + ["Per map:", "", F.table(MAP_HEADER, maps_body), ""]
 
 
-def judged(rows):
+def per_axes(rows):
     """Per axes key of `rows` (report scens), compare() of its single runs: what the plots draw."""
     out = []
     for ax_key, arows in G.by(rows, lambda r: r["axes"]).items():

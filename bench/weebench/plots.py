@@ -2,6 +2,7 @@
 low-level nodes per call against CT nodes, and adaptive r against r = 5 and the oracle."""
 import io
 import math
+import textwrap
 from collections import defaultdict
 
 from . import groups as G, stats as St
@@ -277,7 +278,6 @@ def oracle_scatter(c, path, title):
             ylim=(0, 1.02))
     cdf.grid(alpha=0.3)
     cdf.legend(fontsize=8, loc="lower right")
-    import textwrap
     fig.suptitle("\n".join(textwrap.wrap(title, 110)), fontsize=9)
     fig.tight_layout()
     _save(fig, path)

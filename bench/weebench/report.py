@@ -314,10 +314,10 @@ def sweep_titles():
 
 def _oracle_plots(rows, out_dir, stem, title):
     """Adaptive against r = 5 and the oracle, one PNG per axes key (e.g. per w_so); Markdown image lines."""
-    judged = OR.judged(rows)
+    axes = OR.per_axes(rows)
     out = []
-    for ax_key, c in judged:
-        fn = f"{_slug(stem)}-oracle" + (f"-{_slug(ax_key)}" if len(judged) > 1 else "") + ".png"
+    for ax_key, c in axes:
+        fn = f"{_slug(stem)}-oracle" + (f"-{_slug(ax_key)}" if len(axes) > 1 else "") + ".png"
         cap = "adaptive against r = 5 and the oracle per instance" + (f" ({ax_key.replace(';', ', ')})" if ax_key else "")
         if PL.oracle_scatter(c, os.path.join(out_dir, fn), f"{title}: {cap}"):
             out.append(f"![{title}: {cap}]({fn})")

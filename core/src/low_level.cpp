@@ -197,7 +197,6 @@ bool LowLevelSearch::goal_sealed(const ConstraintTable& ct, int goal, int lower)
 // time). Sound: it answers "no path" only when none exists; vertex and edge constraints on the
 // way are ignored, which only makes P easier to reach.
 bool LowLevelSearch::pocket_sealed(const ConstraintTable& ct, int start, int goal, const uint16_t* h) {
-  constexpr size_t kPocket = 256;  // larger regions are taken as open
   if (ct.blocked_from(goal) < kInfTime) return false;  // the holding time covers the goal itself
   if (++pocket_stamp_ == 0) {  // wrapped: clear for real once
     std::fill(pocket_mark_.begin(), pocket_mark_.end(), 0);
@@ -238,7 +237,7 @@ void LowLevelSearch::reset(const Grid& g) {
   moves_.assign(static_cast<size_t>(g.cells()), 0);
   pocket_mark_.assign(static_cast<size_t>(g.cells()), 0);
   pocket_stamp_ = 0;
-  pocket_.reserve(260);
+  pocket_.reserve(kPocket);  // pocket_sealed never grows it past this
   for (int c = 0; c < g.cells(); ++c)
     for (int k = g.adj_begin[c]; k < g.adj_begin[c + 1]; ++k)
       for (int d = 0; d < 4; ++d)
