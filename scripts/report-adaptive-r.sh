@@ -7,7 +7,7 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 runs="$root/docs/results/adaptive-r/runs"
 main=(check lowwso-check heldout lowwso-heldout heldout2 heldout3 heldout2b heldout4 lowwso-heldout2
-      heldout5 scens3-10 lowwso-heldout3 pool2)
+      heldout5 scens3-10 lowwso-heldout3 pool2 lowwso-seeds-a lowwso-seeds-b)
 reps=(check heldout3 heldout2b heldout4 heldout5 scens3-10 pool2)
 csvs=() repeats=()
 for s in "${main[@]}"; do
@@ -33,6 +33,11 @@ fi
 # Below w_so 2 the rule is 7efb0aa's in every one of these.
 if have lowwso-check lowwso-heldout lowwso-heldout2 lowwso-heldout3; then
   pools+=(--pool "below w_so 2, every held-out set=adaptive-r-lowwso-check,adaptive-r-lowwso-heldout,adaptive-r-lowwso-heldout2,adaptive-r-lowwso-heldout3")
+fi
+# The same instances with f4ddc67 at seeds 0-2, EECBS and adaptive: the low-w_so verdict
+# (declared in bench/sweeps/adaptive-r-lowwso-seeds-a.toml before the runs).
+if have lowwso-seeds-a lowwso-seeds-b; then
+  pools+=(--pool "below w_so 2 at seeds 0-2, every held-out set's instances (f4ddc67)=adaptive-r-lowwso-seeds-a,adaptive-r-lowwso-seeds-b")
 fi
 exec "$root/bench/bench" report "${csvs[@]}" ${repeats:+--repeats "${repeats[@]}"} "${pools[@]}" \
   --out "$root/docs/results/adaptive-r" --preamble "$root/docs/results/adaptive-r/preamble.md" --title "Adaptive r" "$@"

@@ -244,17 +244,46 @@ def _map_rows(ax_key, sel):
 BASELINE_INTRO = ("Adaptive against the baseline (report scens; speedup = baseline time / adaptive time over the "
                   "instances the baseline solved, adaptive charged its time limit where it did not solve; the goal at "
                   "w_so 1.1 and 1.5: adaptive does not lose, i.e. solves at least as many and has a median speedup >= 1):")
-BASELINE_HEADER = ["axes", "baseline", "instances (baseline solved)", "solved adaptive / baseline",
+BASELINE_HEADER = ["axes", "baseline", "runs", "instances (baseline solved)", "solved adaptive / baseline",
                    "baseline solved, adaptive not", "median speedup", "geo mean speedup", "adaptive faster", "does not lose"]
 
 
-def _baseline_rows(ax_key, sel):
-    cb = against_baseline(sel)
-    if not cb:
+def every_seed_run(rows):
+    """The runs of the adaptive and the baseline families (settings equal but for the seed) at
+    every seed both ran, each labelled with its family's lowest-seed setting: one (instance, seed)
+    per run, so against_baseline() then counts runs, not instances. Below w_so 2 one instance's
+    outcome flips with the tie-breaking seed for both (docs/solver.md, "Ninth session"). [] when
+    the two did not both run at several seeds."""
+    fams = {}
+    for r in rows:
+        fams.setdefault(tuple(r.get(c, "") for c in _FAMILY), []).append(r)
+    label = {f: min(runs, key=lambda x: int(x["seed"]))["setting"] for f, runs in fams.items()}
+    a_set, base = _adaptive_setting(rows), next((r["setting"] for r in rows if r.get("is_baseline") == "1"), None)
+    mine = [f for f in fams if label[f] in (a_set, base)]
+    if a_set is None or base is None or len(mine) != 2:
         return []
-    return [[ax_key.replace(";", ", ") or "-", cb["baseline"], cb["n"], f"{cb['solved']} / {cb['base_solved']}",
-             cb["lost"], F.num(cb["median"]), F.num(cb["geomean"]), F.pct(cb["faster"]),
-             "yes" if cb["not_lose"] else "no"]]
+    seeds = set.intersection(*({r["seed"] for r in fams[f]} for f in mine))
+    if len(seeds) < 2:
+        return []
+    return [dict(r, setting=label[f]) for f in mine for r in fams[f] if r["seed"] in seeds]
+
+
+def _baseline_rows(ax_key, every):
+    """Adaptive against the baseline on the lowest seed's runs, and on every seed's runs where
+    both ran several."""
+    out = []
+    sel = first_seed(every)
+    all_runs = every_seed_run(every)
+    views = [(f"seed {sel[0]['seed']}" if sel else "-", sel)]
+    if all_runs:
+        views.append((f"every run, seeds {', '.join(sorted({r['seed'] for r in all_runs}, key=int))}", all_runs))
+    for view, rows in views:
+        cb = against_baseline(rows)
+        if cb:
+            out.append([ax_key.replace(";", ", ") or "-", cb["baseline"], view, cb["n"],
+                        f"{cb['solved']} / {cb['base_solved']}", cb["lost"], F.num(cb["median"]),
+                        F.num(cb["geomean"]), F.pct(cb["faster"]), "yes" if cb["not_lose"] else "no"])
+    return out
 
 
 def report_rows(srows, name):
@@ -286,17 +315,18 @@ def pooled_section(rows, label, names):
     for ax_key, arows in G.by(rows, lambda r: r["axes"]).items():
         body += _goal_rows(ax_key, "report", arows)
         maps_body += _map_rows(ax_key, first_seed(arows))
-        base_body += _baseline_rows(ax_key, first_seed(arows))
+        base_body += _baseline_rows(ax_key, arows)
     n = len({(r["map"], r["scen_index"], r["agents"]) for r in rows})
     out = [f"## Pooled: {label}", "",
            f"The report scens of {', '.join(f'`{x}`' for x in names)} as one set ({n} instances), "
            "judged as each sweep's own rows are (`bench report --pool`).", ""]
-    if not body:
+    if not body and not base_body:
         return out + ["No adaptive and fixed-r rows to compare.", ""]
-    out += [F.table(GOAL_HEADER, body), ""]
+    if body:
+        out += [F.table(GOAL_HEADER, body), ""]
     if base_body:
         out += [BASELINE_INTRO, "", F.table(BASELINE_HEADER, base_body), ""]
-    return out + ["Per map:", "", F.table(MAP_HEADER, maps_body), ""]
+    return out + (["Per map:", "", F.table(MAP_HEADER, maps_body), ""] if maps_body else [])
 
 
 def per_axes(rows):
@@ -321,15 +351,17 @@ def oracle_section(rows, name):
     for ax_key, arows in G.by(rows, lambda r: r["axes"]).items():
         for part, scens in (("report", report), ("train", train)):
             every = [r for r in arows if (int(r["scen_index"]) in scens) or (part == "report" and not scens)]
-            sel = first_seed(every)
+            if part == "report":  # against the baseline even without fixed-r rows (a low-w_so sweep of seeds)
+                base_body += _baseline_rows(ax_key, every)
             lines = _goal_rows(ax_key, part, every)
             if not lines:
                 continue
             body += lines
             if part == "report":
-                base_body += _baseline_rows(ax_key, sel)
-                maps_body += _map_rows(ax_key, sel)
+                maps_body += _map_rows(ax_key, first_seed(every))
     if not body:
+        if base_body:
+            return out + [BASELINE_INTRO, "", F.table(BASELINE_HEADER, base_body), ""]
         return ["No adaptive and fixed-r rows to compare.", ""]
     if any("seeds" in b[2] for b in body):
         out[-2] += (" Rows \"median of N seeds\": the settings that also ran at other tie-breaking seeds (r = 5 and "

@@ -76,6 +76,39 @@ class Oracle(unittest.TestCase):
         self.assertEqual(oracle.compare(ROWS + focal)["median_oracle"], oracle.compare(ROWS)["median_oracle"])
         self.assertEqual(oracle.compare(ROWS + focal)["best_r"], {1.0: 1, 5.0: 3})
 
+    def test_every_seed_run(self):
+        # EECBS and adaptive at seeds 0 and 1 (seed 0 as in test_against_baseline); seed 1:
+        #   EECBS t/o, 2.0, 4.0, 1.0; adaptive 1.0, t/o, 2.0, 0.5
+        # every run: EECBS solved 3 + 3, adaptive 3 + 3; speedups over EECBS's 6 solved runs
+        #   2.0, 2.0, 0.05 (seed 0) and 0.2, 2.0, 2.0 (seed 1): median 2.0, faster on 4 of 6;
+        #   EECBS solved and adaptive not: instance 4 at seed 0, instance 2 at seed 1
+        base = [dict(row("EECBS", "inf", i, st, t), is_baseline="1", low_level="focal")
+                for i, st, t in ((1, "solved", 1.6), (2, "solved", 3.0), (3, "timeout", 10), (4, "solved", 0.5))]
+        s1 = [dict(row("EECBS s1", "inf", i, st, t), seed="1", low_level="focal")
+              for i, st, t in ((1, "timeout", 10), (2, "solved", 2.0), (3, "solved", 4.0), (4, "solved", 1.0))]
+        s1 += [dict(row("A s1", "adaptive", i, st, t), seed="1")
+               for i, st, t in ((1, "solved", 1.0), (2, "timeout", 10), (3, "solved", 2.0), (4, "solved", 0.5))]
+        rows = [dict(r, cost="100") for r in ROWS + base + s1]
+        runs = oracle.every_seed_run(rows)
+        self.assertEqual(len(runs), 16)  # r1, r5 and rinf ran at seed 0 only: not in it
+        self.assertEqual({r["setting"] for r in runs}, {"EECBS", "A"})
+        c = oracle.against_baseline(runs)
+        self.assertEqual((c["n"], c["solved"], c["base_solved"], c["lost"]), (6, 6, 6, 2))
+        self.assertAlmostEqual(c["median"], 2.0)
+        self.assertAlmostEqual(c["faster"], 4 / 6)
+        self.assertTrue(c["not_lose"])
+        lines = oracle._baseline_rows("suboptimality=1.1", rows)
+        self.assertEqual([x[2] for x in lines], ["seed 0", "every run, seeds 0, 1"])
+        self.assertEqual(lines[0][3:6], [3, "3 / 3", 1])  # the lowest seed alone, as test_against_baseline
+        # a low-w_so sweep of EECBS and adaptive alone (no fixed r): the table against the baseline still
+        low = [dict(r, sweep="low", suboptimality="1.1", axes="suboptimality=1.1") for r in rows
+               if r["setting"] in ("EECBS", "EECBS s1", "A", "A s1")]
+        md = "\n".join(oracle.pooled_section(oracle.pool_rows({"low": low}, "low", ["low"]), "low", ["low"]))
+        self.assertIn("| every run, seeds 0, 1 | 6 | 6 / 6 | 2 |", md)
+        self.assertNotIn("| runtime |", md)
+        # the baseline at one seed only (the w_so 2 sweeps: seeds of r = 5 and adaptive): no such view
+        self.assertEqual(oracle.every_seed_run([r for r in rows if r["setting"] != "EECBS s1"]), [])
+
     def test_median_over_seeds(self):
         # seeds 1 and 2 of r5 and A on instances 1 and 2 (instance 2's r5 lacks seed 2: left out):
         #   1: r5 1.0, 3.0, 2.0 -> 2.0 (seed 2); A 0.8, 1.2, t/o -> 1.2 (seed 1): A beats r5, 0.6
