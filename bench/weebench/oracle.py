@@ -62,6 +62,10 @@ _FAMILY = ("high_level", "low_level", "suboptimality", "r", "wh", "lb_mode", "ta
            "bypass", "target_reasoning", "time_limit")
 
 
+def _family(r):
+    return tuple(r.get(c, "") for c in _FAMILY)
+
+
 def first_seed(rows):
     """The rows of the lowest seed in `rows`: one run per setting and instance, the single-run view
     the goals are judged on."""
@@ -77,7 +81,7 @@ def median_over_seeds(rows, measure="time"):
     all its seeds. Returns (rows, number of seeds); ([], 1) when no setting ran at several seeds."""
     fams = {}
     for r in rows:
-        fams.setdefault(tuple(r.get(c, "") for c in _FAMILY), {}).setdefault(
+        fams.setdefault(_family(r), {}).setdefault(
             (r["map"], r["scen_index"], int(r["agents"])), []).append(r)
     n = max((len(runs) for inst in fams.values() for runs in inst.values()), default=1)
     if n < 2:
@@ -96,6 +100,10 @@ def median_over_seeds(rows, measure="time"):
 
 def _adaptive_setting(rows):
     return min((r["setting"] for r in rows if r["r"] == "adaptive"), default=None)
+
+
+def _baseline_setting(rows):
+    return next((r["setting"] for r in rows if r.get("is_baseline") == "1"), None)
 
 
 def compare(rows, measure="time"):
@@ -167,7 +175,7 @@ def against_baseline(rows):
     the instances the baseline solved (adaptive charged its limit where it did not solve),
     and the instances the baseline solved that adaptive did not. None without both settings."""
     a_set = _adaptive_setting(rows)
-    base = next((r["setting"] for r in rows if r.get("is_baseline") == "1"), None)
+    base = _baseline_setting(rows)
     if a_set is None or base is None:
         return None
     c = St.compare(rows, a_set, base)
@@ -256,9 +264,9 @@ def every_seed_run(rows):
     the two did not both run at several seeds."""
     fams = {}
     for r in rows:
-        fams.setdefault(tuple(r.get(c, "") for c in _FAMILY), []).append(r)
+        fams.setdefault(_family(r), []).append(r)
     label = {f: min(runs, key=lambda x: int(x["seed"]))["setting"] for f, runs in fams.items()}
-    a_set, base = _adaptive_setting(rows), next((r["setting"] for r in rows if r.get("is_baseline") == "1"), None)
+    a_set, base = _adaptive_setting(rows), _baseline_setting(rows)
     mine = [f for f in fams if label[f] in (a_set, base)]
     if a_set is None or base is None or len(mine) != 2:
         return []
