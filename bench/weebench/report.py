@@ -389,7 +389,12 @@ def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on
             md += [""]
     for k, (label, names) in enumerate(pools, 1):
         prows = OR.pool_rows(by_sweep, label, names)
-        md += OR.pooled_section(prows, label, names)
+        sec = OR.pooled_section(prows, label, names)
+        partial = [n for n in names if (progress_note(n, by_sweep[n]) or [""])[0].startswith("**In progress:**")]
+        if partial:  # a pool over a sweep still running is no verdict yet
+            sec[4:4] = [f"**Not a verdict yet:** {', '.join(f'`{n}`' for n in partial)} still in progress "
+                        "(its own section says what is open); the tables pool the runs done so far.", ""]
+        md += sec
         if plots_on:
             md += _oracle_plots(prows, out_dir, f"pooled-{k}", f"pooled: {label}") + [""]
     md += reference_section(by_sweep)
