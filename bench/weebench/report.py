@@ -259,15 +259,24 @@ def overview(rows_by_sweep):
 SWEEPS = {}  # name -> the parsed sweep shipped in bench/sweeps (filled by sweep_titles)
 
 
+def open_chains(name, rows):
+    """The chains of a sweep shipped in bench/sweeps that `rows` have not finished, with their
+    states; None for a sweep not shipped there."""
+    sw = SWEEPS.get(name)
+    if sw is None:
+        return None
+    done = {r["run_id"]: r for r in rows}
+    states = [(c, protocol.chain_state(sw, c, done)) for c in sw.chains]
+    return [(c, st) for c, st in states if not st.finished]
+
+
 def progress_note(name, rows):
     """For a sweep shipped in bench/sweeps whose runs are not all done: what is still open, so
     that a table over a partial sweep is read as one."""
-    sw = SWEEPS.get(name)
-    if sw is None:
+    open_ = open_chains(name, rows)
+    if open_ is None:
         return []
-    done = {r["run_id"]: r for r in rows}
-    states = [(c, protocol.chain_state(sw, c, done)) for c in sw.chains]
-    open_ = [(c, st) for c, st in states if not st.finished]
+    sw = SWEEPS[name]
     if not open_:
         return [f"All {len(sw.chains)} chains of `bench/sweeps/{name}` are finished.", ""]
     by_map = {}
@@ -390,7 +399,7 @@ def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on
     for k, (label, names) in enumerate(pools, 1):
         prows = OR.pool_rows(by_sweep, label, names)
         sec = OR.pooled_section(prows, label, names)
-        partial = [n for n in names if (progress_note(n, by_sweep[n]) or [""])[0].startswith("**In progress:**")]
+        partial = [n for n in names if open_chains(n, by_sweep[n])]
         if partial:  # a pool over a sweep still running is no verdict yet
             sec[4:4] = [f"**Not a verdict yet:** {', '.join(f'`{n}`' for n in partial)} still in progress "
                         "(its own section says what is open); the tables pool the runs done so far.", ""]
