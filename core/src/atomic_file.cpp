@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -11,12 +12,24 @@
 
 namespace weecbs {
 
-std::string atomic_temp_path(const std::string& path) { return path + ".tmp." + std::to_string(::getpid()); }
+static bool stream_target(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+}
+
+std::string atomic_temp_path(const std::string& path) {
+  return stream_target(path) ? path : path + ".tmp." + std::to_string(::getpid());
+}
 
 bool commit_atomic(const std::string& tmp, const std::string& path) {
+  if (tmp == path) return true;  // a stream target, written in place
   if (std::rename(tmp.c_str(), path.c_str()) == 0) return true;
   std::remove(tmp.c_str());
   return false;
+}
+
+void discard_atomic(const std::string& tmp, const std::string& path) {
+  if (tmp != path) std::remove(tmp.c_str());
 }
 
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& fill) {
@@ -28,7 +41,7 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
     out.flush();
     if (!out) {
       out.close();
-      std::remove(tmp.c_str());
+      discard_atomic(tmp, path);
       throw std::runtime_error(path + ": write failed (disk full?)");
     }
   }
@@ -36,6 +49,13 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
 }
 
 void append_csv_row(const std::string& path, const std::string& header, const std::string& row) {
+  if (stream_target(path)) {  // nothing to read back or replace
+    std::ofstream out(path, std::ios::binary | std::ios::app);
+    out << header << "\n" << row << "\n";
+    out.flush();
+    if (!out) throw std::runtime_error(path + ": write failed");
+    return;
+  }
   const std::string lock_path = path + ".lock";
   int fd = ::open(lock_path.c_str(), O_CREAT | O_RDWR, 0644);
   if (fd >= 0) ::flock(fd, LOCK_EX);

@@ -25,7 +25,7 @@ class ChromeSink : public TraceSink {
   ~ChromeSink() override {
     if (!done_) {
       out_.close();
-      std::remove(tmp_.c_str());
+      discard_atomic(tmp_, path_);
     }
   }
 

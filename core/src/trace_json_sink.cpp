@@ -27,7 +27,7 @@ class JsonSink : public TraceSink {
     if (!done_) {
       w_.reset();
       out_.close();
-      std::remove(tmp_.c_str());
+      discard_atomic(tmp_, path_);
     }
   }
 

@@ -100,6 +100,13 @@ bad "missing --agents K" -m "$M" -a "$S"
 bad "--high-level must be cbs, ecbs, eecbs, pp or cbspp, got 'lacam'" -m "$M" -a "$S" -k 3 --high-level lacam
 bad "cannot write the stats file: folder $tmp/nope does not exist" -m "$M" -a "$S" -k 3 --stats "$tmp/nope/s.csv"
 
+# --- outputs that are streams, not files: written in place, never replaced, no hang ---
+out=$(timeout 60 "$weecbs" -m "$src/maps/corridor-swap.map" -a "$src/maps/corridor-swap.scen" -k 2 --quiet \
+  --stats /dev/stdout --paths /dev/null --trace /dev/null </dev/null | cat)
+[ "$(printf '%s\n' "$out" | grep -c '^map,scen,agents')" = 1 ] && printf '%s\n' "$out" | grep -q '^corridor-swap.map,' ||
+  { echo "FAIL: --stats /dev/stdout (a pipe): $out"; fails=$((fails + 1)); }
+[ -c /dev/null ] || { echo "FAIL: /dev/null was replaced"; fails=$((fails + 1)); }
+
 # --- traces (weecbs trace-info, the reader the viewer uses) ---
 "$weecbs" -m "$src/maps/corridor-swap.map" -a "$src/maps/corridor-swap.scen" -k 2 --quiet --trace "$tmp/good.json" >/dev/null
 expect 0 "" trace-info "$tmp/good.json"

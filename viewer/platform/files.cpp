@@ -25,7 +25,7 @@ bool write_file_atomic(const std::string& path, std::string_view bytes, std::str
   const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
   const bool closed = std::fclose(f) == 0;
   if (!wrote || !closed) {
-    std::remove(tmp.c_str());
+    discard_atomic(tmp, path);
     return fail("cannot write");
   }
   if (!commit_atomic(tmp, path)) return fail("cannot rename onto");
