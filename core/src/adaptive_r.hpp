@@ -23,6 +23,10 @@
 // neighbour is cheaper by kMargin than its paired calls, the walk moves there; either way the
 // samples are discarded and the other neighbour is probed.
 //
+// When the high level first leaves FOCAL (a node chosen from OPEN or CLEANUP: the greedy paths
+// spent the budget), the solve starts again from a new root planned at r = inf, w_h = 1, as
+// EECBS plans (Search::restart, solver.cpp).
+//
 // r only reorders FOCAL, so the w_so bound holds whatever r is picked. No clock and no
 // randomness: the same solve makes the same choices. Fixed-size state, no allocation.
 #include <algorithm>

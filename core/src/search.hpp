@@ -77,6 +77,11 @@ class Search {
   void step_preprocess();
   void step_root();
   void step_search();
+  // --r adaptive: the high level has left FOCAL (the greedy paths spent the suboptimality
+  // budget); the search starts again from a new root planned as EECBS plans (r = inf,
+  // w_h = 1). Once per solve.
+  bool restart_due(Queue q) const;
+  void restart();
   void finish(Status s);
   void finish_aborted(const LLResult& r);  // a low-level search hit a limit
   bool check_limits();
@@ -127,6 +132,8 @@ class Search {
   Phase phase_ = Phase::Preprocess;
   size_t preprocess_next_ = 0;
   int root_next_ = 0;
+  int root_ = 0;            // the current root (a restart adds a second one)
+  bool restarted_ = false;  // --r adaptive: the search has started again at r = inf, w_h = 1
 
   DistanceTables dist_;
   PathStore store_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #ifndef __EMSCRIPTEN__
 #include <thread>
 #endif
@@ -33,6 +34,8 @@ void Search::begin() {
   phase_ = Phase::Preprocess;
   preprocess_next_ = 0;
   root_next_ = 0;
+  root_ = 0;
+  restarted_ = false;
   dist_.cells = g.cells();
   dist_.data.resize(static_cast<size_t>(g.cells()) * k);  // every entry is written by a BFS
   bfs_ = std::make_unique<GridBfs>(g);
@@ -172,11 +175,11 @@ void Search::step_preprocess() {
 
 void Search::step_root() {
   const int a = root_next_;
-  CTNode& root = nodes_[0];
+  CTNode& root = nodes_[root_];
   const bool pp = opt_.high_level == HighLevel::PP;
   if (!pp) ct_.clear();  // the root has no constraints; PP accumulates earlier agents' paths in ct_
   PathDelta d;
-  if (!plan(a, 0, !pp, d)) return;  // plan() has set the final status
+  if (!plan(a, root_, !pp, d)) return;  // plan() has set the final status
   if (!pp) detect(a, d.path, root.conflicts);
   apply_path(a, d.path, d.lb);
   root.deltas.push_back(d);
@@ -201,10 +204,15 @@ void Search::step_root() {
   }
   if (stats_.status != Status::Running) return;
   root.h_hat = 0;
-  stats_.root_lb = root.lb;
-  stats_.root_cost = root.cost;
-  stats_.lb = root.lb;
-  stats_.hl_generated = 1;
+  if (restarted_) {  // the first root's numbers stand; LB stays the best proven one
+    stats_.lb = std::max<int64_t>(stats_.lb, root.lb);
+    ++stats_.hl_generated;
+  } else {
+    stats_.root_lb = root.lb;
+    stats_.root_cost = root.cost;
+    stats_.lb = root.lb;
+    stats_.hl_generated = 1;
+  }
   if (obs_) obs_->ct_generated(*this, root);
   if (pp) {
     root.status = NodeStatus::Expanded;
@@ -214,8 +222,27 @@ void Search::step_root() {
     finish(Status::Solved);
     return;
   }
-  push(0);
+  push(root_);
   phase_ = Phase::Search;
+}
+
+bool Search::restart_due(Queue q) const {
+  return opt_.policy.r_adaptive && !restarted_ && (q == Queue::Open || q == Queue::Cleanup);
+}
+
+void Search::restart() {
+  restarted_ = true;
+  stats_.restart_at = stats_.hl_expanded;
+  while (!chain_.empty()) undo_top();  // the path table empty again
+  for (CTNode& n : nodes_) release_conflicts(n);  // the old CT is not searched again
+  queues_.reset(opt_.high_level, opt_.policy.w_so);
+  err_cost_sum_ = err_dist_sum_ = 0, err_count_ = 0;
+  CTNode& root = new_node(-1);
+  root.h_computed = true;
+  root_ = root.id;
+  root_next_ = 0;
+  apply_begin(root_);
+  phase_ = Phase::Root;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -329,7 +356,12 @@ bool Search::plan(int agent, int node_id, bool soft, PathDelta& out) {
   const Policy* policy = &opt_.policy;
   Policy chosen;  // --r adaptive: this search's r
   int arm = -1;
-  if (opt_.policy.r_adaptive) {
+  if (restarted_) {  // EECBS's order
+    chosen = opt_.policy;
+    chosen.r = std::numeric_limits<double>::infinity();
+    chosen.w_h = 1;
+    policy = &chosen;
+  } else if (opt_.policy.r_adaptive) {
     AdaptiveR::Work& w = adaptive_work_;
     w.ct_expanded = node_id > 0 ? std::max<int64_t>(1, stats_.hl_expanded) : 0;  // 0: a root search
     w.ll_nodes = stats_.ll_expanded + stats_.heuristic_ll_expanded;
@@ -360,7 +392,7 @@ bool Search::plan(int agent, int node_id, bool soft, PathDelta& out) {
     return false;
   }
   if (!r.found) {
-    if (opt_.high_level == HighLevel::PP || node_id == 0) finish(Status::NoSolution);
+    if (opt_.high_level == HighLevel::PP || node_id == root_) finish(Status::NoSolution);
     return false;
   }
   out.agent = agent;
@@ -414,6 +446,10 @@ void Search::step_search() {
     id = queues_.select(nodes_, q, lb);
     if (id < 0) {
       finish(Status::NoSolution);
+      return;
+    }
+    if (restart_due(q)) {
+      restart();
       return;
     }
     stats_.lb = std::max<int64_t>(stats_.lb, static_cast<int64_t>(std::ceil(lb - 1e-6)));

@@ -21,7 +21,7 @@ std::string stats_csv_header() {
          "generated,"
          "bypasses,cardinal,semi,non,target_splits,from_cleanup,from_open,from_focal,heuristic,corridor,rectangle,"
          "corridor_splits,"
-         "rectangle_splits,heuristic_ll_calls,heuristic_ll_expanded,ll_time_s,rectangle_kind,clock";
+         "rectangle_splits,heuristic_ll_calls,heuristic_ll_expanded,ll_time_s,rectangle_kind,clock,restart_at";
 }
 
 std::string stats_csv_row(const Instance& inst, const SolverOptions& o, const Stats& s) {
@@ -42,7 +42,8 @@ std::string stats_csv_row(const std::string& map, const std::string& scen, int a
     << s.target_splits << "," << s.from_cleanup << "," << s.from_open << "," << s.from_focal << ","
     << to_string(o.heuristic) << "," << o.corridor_reasoning << "," << o.rectangle_reasoning << "," << s.corridor_splits
     << "," << s.rectangle_splits << "," << s.heuristic_ll_calls << "," << s.heuristic_ll_expanded << ","
-    << num(s.ll_time_s) << "," << to_string(o.rectangle_kind) << "," << to_string(o.clock);
+    << num(s.ll_time_s) << "," << to_string(o.rectangle_kind) << "," << to_string(o.clock) << ","
+    << s.restart_at;
   return r.str();
 }
 

@@ -93,7 +93,8 @@ json result_json(const Stats& s) {
               {"corridor_splits", s.corridor_splits},
               {"rectangle_splits", s.rectangle_splits},
               {"heuristic_ll_calls", s.heuristic_ll_calls},
-              {"heuristic_ll_expanded", s.heuristic_ll_expanded}};
+              {"heuristic_ll_expanded", s.heuristic_ll_expanded},
+              {"restart_at", s.restart_at}};
 }
 
 json truncation_json(const TraceTruncation& t) {

@@ -403,6 +403,7 @@ class Reader : public nlohmann::json_sax<json> {
     s.rectangle_splits = opt(r, "rectangle_splits", 0LL, "result");
     s.heuristic_ll_calls = opt(r, "heuristic_ll_calls", 0LL, "result");
     s.heuristic_ll_expanded = opt(r, "heuristic_ll_expanded", 0LL, "result");
+    s.restart_at = opt(r, "restart_at", -1LL, "result");
     if (top_.contains("truncated") && top_["truncated"].is_object()) {
       const json& t = top_["truncated"];
       d_.truncation.pops_dropped = opt(t, "pops_dropped", 0ULL, "truncated");

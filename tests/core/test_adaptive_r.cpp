@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <set>
 #include <sstream>
@@ -285,4 +286,60 @@ TEST_CASE("adaptive r: w_h is the user's from w_so 2 on and falls towards 1 belo
     }
   }
   CHECK(scaled > 0);  // the replans spend the budget, and w_h follows
+}
+
+TEST_CASE("adaptive r: once the high level leaves FOCAL the search starts again from a root planned at r = inf, w_h = 1",
+          "[adaptive][trace]") {
+  // empty-32-32 random-1, 60 agents, w_so 1.01: the greedy first tree spends the budget in 10
+  // expansions (found by a scan; docs/solver.md, "Adaptive r", the restart)
+  Instance inst = load_instance(testing::bench_map("empty-32-32"), testing::bench_scen("empty-32-32", 1), 60);
+  const SolverOptions o = adaptive(HighLevel::EECBS, 1.01);
+  const Stats checked = testing::solve_checked(inst, o);  // valid, cost <= w_so * LB
+  REQUIRE(checked.restart_at > 0);
+  TraceOptions to;
+  to.path = testing::temp_path("restart.json");
+  to.max_pops_per_search = 0;
+  TraceData live;
+  Stats st;
+  for (int pass = 0; pass < 2; ++pass) {
+    auto rec = pass ? std::make_unique<TraceRecorder>(TraceOptions{}, make_data_sink(live))
+                    : std::make_unique<TraceRecorder>(to);
+    Solver s(inst, o, rec.get());
+    rec->begin(s);
+    s.solve();
+    rec->end(s);
+    st = s.stats();
+  }
+  REQUIRE(st.status == Status::Solved);
+  REQUIRE(st.restart_at == checked.restart_at);  // the same run, traced or not
+  REQUIRE(st.cost == checked.cost);
+  const TraceData file = read_trace(to.path);
+  for (const TraceData* d : {&file, static_cast<const TraceData*>(&live)}) {
+    REQUIRE(d->result.stats.restart_at == st.restart_at);
+    std::vector<int> roots;
+    for (const TraceNode& n : d->nodes)
+      if (n.recorded && n.parent < 0) roots.push_back(n.id);
+    REQUIRE(roots.size() == 2);  // the first tree's root and the restart's
+    REQUIRE(roots[0] == 0);
+    const int second = roots[1];
+    int before = 0;
+    for (const TraceNode& n : d->nodes)
+      if (n.recorded && n.expansion >= 0 && n.id < second) ++before;
+    CHECK(before == st.restart_at);  // the first tree's expansions
+    for (const TraceSearch& x : d->searches) {
+      if (x.node >= second) {
+        REQUIRE(std::isinf(x.r));  // EECBS's order
+        REQUIRE(x.w_h == 1);
+      } else {
+        REQUIRE(on_ladder(x.r));
+      }
+    }
+    int x = d->solution_node;  // the solution descends from the second root
+    while (x >= 0 && d->nodes[x].parent >= 0) x = d->nodes[x].parent;
+    REQUIRE(x == second);
+  }
+  Solver a(inst, o), b(inst, o);
+  a.solve();
+  b.solve();
+  testing::require_same_run(a, b);
 }

@@ -1,8 +1,11 @@
 // The one solver-flag table (weecbs/solver_flags.hpp): the CLI parser, its usage, flags_text
 // and the viewer read it; cbspp is a high level of its own; --clock picks the solve's clock.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "args.hpp"
 #include "helpers.hpp"
@@ -131,11 +134,20 @@ TEST_CASE("flags: --clock cpu measures the time limit and runtime_s in process C
   CHECK(s.stats().runtime_s >= 0.3);
   CHECK(s.stats().runtime_s <= cpu + 1e-3);  // on the process CPU clock, which the test read around it
   CHECK(s.stats().preprocess_s <= s.stats().runtime_s);
-  const std::string header = stats_csv_header(), row = stats_csv_row(inst, s.options(), s.stats());
-  CHECK(header.substr(header.rfind(',') + 1) == "clock");
-  CHECK(row.substr(row.rfind(',') + 1) == "cpu");
+  // the row's value under the header's "clock"
+  auto clock_of = [](const std::string& row) {
+    std::vector<std::string> names, values;
+    for (auto* v : {&names, &values}) {
+      std::stringstream in(v == &names ? stats_csv_header() : row);
+      for (std::string x; std::getline(in, x, ',');) v->push_back(x);
+    }
+    const auto it = std::find(names.begin(), names.end(), "clock");
+    REQUIRE(it != names.end());
+    REQUIRE(values.size() == names.size());
+    return values[static_cast<size_t>(it - names.begin())];
+  };
+  CHECK(clock_of(stats_csv_row(inst, s.options(), s.stats())) == "cpu");
   o.clock = SolverClock::Wall;
   Solver w(inst, o);
-  const std::string wrow = stats_csv_row(inst, w.options(), w.stats());
-  CHECK(wrow.substr(wrow.rfind(',') + 1) == "wall");
+  CHECK(clock_of(stats_csv_row(inst, w.options(), w.stats())) == "wall");
 }

@@ -222,3 +222,27 @@ TEST_CASE("work: with --r adaptive each call's r and w_h are plotted (w_h from w
     CHECK((w.wh_per_call[s] >= 1 && w.wh_per_call[s] <= 2.75f + 1e-5f));
   }
 }
+
+TEST_CASE("work: a restart (--r adaptive) marks its first call and choice, and the old tree leaves the frontier",
+          "[replay][adaptive]") {
+  // gen-random-32x32, 60 agents, w_so 1.01: the high level leaves FOCAL after 23 expansions
+  auto run = fixtures::solve("gen-random-32x32", "--high-level eecbs --low-level wf --r adaptive --wh 8 -w 1.01", 60);
+  REQUIRE(run);
+  const TraceData& d = *run->data;
+  REQUIRE(d.result.stats.status == Status::Solved);
+  REQUIRE(d.result.stats.restart_at > 0);
+  const int root2 = restart_root(d);
+  REQUIRE(root2 > 0);
+  const WorkSeries& w = run->work_series();
+  REQUIRE(w.restart_choice == d.result.stats.restart_at);  // the choices before it are the first tree's
+  REQUIRE(run->sequence[w.restart_choice] == root2);       // the second tree begins with its root
+  REQUIRE(w.restart_call >= 0);
+  CHECK(d.searches[w.restart_call].node == root2);
+  CHECK(w.r_per_call[w.restart_call] == WorkSeries::kRInf);
+  for (int e = 0; e < w.restart_choice; ++e) CHECK(run->sequence[e] < root2);
+  // from the restart on the frontier LB is the second tree's: its root's f, then no lower
+  const TraceNode& r2 = d.nodes[root2];
+  CHECK(w.lb[w.restart_choice] == Approx(static_cast<double>(r2.lb + r2.h)));
+  for (size_t e = w.restart_choice + 1; e < w.lb.size(); ++e) CHECK(w.lb[e] >= w.lb[w.restart_choice]);
+  for (float x : w.lb) CHECK(x <= static_cast<float>(d.result.stats.cost));
+}

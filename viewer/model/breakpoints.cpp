@@ -93,6 +93,7 @@ void BreakScanner::admit(const TraceData& d, int before) {
       after = d.nodes[x.parent].expansion;
       if (after < 0 || after >= before) break;
     }
+    if (x.parent < 0) tree_root_ = static_cast<int32_t>(next_node_);  // the root, or a restart's
     if (enters_frontier(x)) open_.push({static_cast<double>(x.lb + x.h), static_cast<int32_t>(next_node_)});
     ++next_node_;
   }
@@ -104,7 +105,7 @@ void BreakScanner::on_choice(const TraceData& d, int pos, int node, std::vector<
   admit(d, pos);
   while (!open_.empty()) {
     const TraceNode& t = d.nodes[open_.top().second];
-    if (t.expansion >= 0 && t.expansion < pos)
+    if ((t.expansion >= 0 && t.expansion < pos) || open_.top().second < tree_root_)
       open_.pop();
     else
       break;

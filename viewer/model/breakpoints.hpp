@@ -69,6 +69,7 @@ class BreakScanner {
   bool solution_done_ = false;
   int64_t last_cost_ = -1;
   double last_lb_ = -1;
+  int32_t tree_root_ = 0;  // the newest CT root admitted (a restart's, if any): nodes below it are closed
   using Entry = std::pair<double, int32_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
 };

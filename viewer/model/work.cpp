@@ -104,11 +104,24 @@ void build_work(const Run& run, WorkSeries& w) {
   w.f.assign(S, 0);
   w.lb.assign(S, 0);
   int64_t cum = w.root_pops;
+  const int root2 = restart_root(d);
+  int restart_pos = S;  // the first choice in the second tree
+  if (root2 >= 0)
+    for (int e = 0; e < S; ++e)
+      if (run.sequence[e] >= root2) {
+        restart_pos = e;
+        break;
+      }
+  if (root2 >= 0) {
+    w.restart_choice = restart_pos < S ? restart_pos : -1;
+    for (int s = 0; s < ns && w.restart_call < 0; ++s)
+      if (d.searches[s].node >= root2) w.restart_call = s;
+  }
   std::vector<std::vector<int32_t>> enters(static_cast<size_t>(S) + 1);  // by the choice after which a node is open
   for (int n = 0; n < nn; ++n) {
     const TraceNode& x = d.nodes[n];
     if (!enters_frontier(x)) continue;
-    int after = -1;
+    int after = n == root2 ? restart_pos - 1 : -1;
     if (x.parent >= 0 && x.parent < nn) {
       after = run.sequence_pos[x.parent];
       if (after < 0) continue;  // a child of a node never chosen: not generated as far as the trace says
@@ -122,8 +135,8 @@ void build_work(const Run& run, WorkSeries& w) {
     for (int n : enters[static_cast<size_t>(e)]) open.push({static_cast<double>(d.nodes[n].lb + d.nodes[n].h), n});
     while (!open.empty()) {
       const int pos = run.sequence_pos[open.top().second];
-      if (pos >= 0 && pos < e)
-        open.pop();  // chosen before: no longer open
+      if ((pos >= 0 && pos < e) || (e >= restart_pos && open.top().second < root2))
+        open.pop();  // chosen before, or left behind by a restart: no longer open
       else
         break;
     }
@@ -136,6 +149,12 @@ void build_work(const Run& run, WorkSeries& w) {
     w.cum_pops[e] = static_cast<float>(cum);
     w.calls[e] = static_cast<float>(calls_in_phase[static_cast<size_t>(e) + 1]);
   }
+}
+
+int restart_root(const TraceData& d) {
+  for (size_t n = 1; n < d.nodes.size(); ++n)
+    if (d.nodes[n].recorded && d.nodes[n].parent < 0) return static_cast<int>(n);
+  return -1;
 }
 
 }  // namespace weecbs::viewer

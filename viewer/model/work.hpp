@@ -49,6 +49,8 @@ struct WorkSeries {
   int64_t total_pops = 0, root_pops = 0;
   int64_t max_pops = 0;
   int32_t max_pops_search = -1;
+  // a restart (restart_root): the first search and the first choice in the second tree (-1: none)
+  int32_t restart_call = -1, restart_choice = -1;
 };
 
 void build_work(const Run& run, WorkSeries& out);
@@ -58,5 +60,9 @@ void build_work(const Run& run, WorkSeries& out);
 inline bool enters_frontier(const TraceNode& n) {
   return n.recorded && n.status != NodeStatus::Infeasible && n.status != NodeStatus::Discarded;
 }
+// A restart (--r adaptive, Stats::restart_at) starts a second CT: its root (parent -1, id > 0)
+// is open from the first choice in it on, and every node of the first tree is closed from then.
+// The second root's id (-1: no restart).
+int restart_root(const TraceData& d);
 
 }  // namespace weecbs::viewer

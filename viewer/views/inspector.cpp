@@ -116,7 +116,10 @@ void draw_inspector(Run& run) {
   }
 
   auto cons = d.constraints_of(id);
-  section(n.parent < 0 ? "root (no constraint)" : (cons.empty() ? "no new constraint (bypass)" : "constraint added"));
+  section(n.parent < 0 && id > 0
+              ? "restart root (no constraint): the high level left FOCAL, the search began again at r = inf, w_h = 1"
+          : n.parent < 0 ? "root (no constraint)"
+                         : (cons.empty() ? "no new constraint (bypass)" : "constraint added"));
   for (const Constraint& c : cons) {
     ImGui::TextWrapped("%s", constraint_text(g, c).c_str());
     ImGui::SameLine();

@@ -64,6 +64,9 @@ void plot_row(Run& run, ImVec2 cell, const WorkPlot& left, const std::function<v
 
 }  // namespace
 
+// --r adaptive's restart (the high level left FOCAL; a new root planned at r = inf, w_h = 1)
+constexpr ImU32 kRestartColor = IM_COL32(255, 110, 200, 255);
+
 void draw_work_view(Run& run) {
   if (!run.data) return;
   const TraceData& d = *run.data;
@@ -120,6 +123,7 @@ void draw_work_view(Run& run) {
         if (st.lb > 0)
           p.hline(d.params.solver.policy.w_so * static_cast<double>(st.lb), IM_COL32(240, 120, 120, 255),
                   "w_so x final LB");
+        if (w.restart_choice >= 0) p.vline(w.restart_choice, kRestartColor, "restart");
       });
   if (!adaptive) return;
   plot_row(
@@ -132,6 +136,7 @@ void draw_work_view(Run& run) {
       [&](Plot& p) {
         p.points("r", series(w.r_per_call), IM_COL32(240, 200, 60, 255));
         p.points("w_h", series(w.wh_per_call), IM_COL32(120, 200, 255, 255));
+        if (w.restart_call >= 0) p.vline(w.restart_call, kRestartColor, "restart: r = inf, w_h = 1");
       },
       {.id = "##ct_per_call", .title = "CT expansions before each low-level call", .by_search = true},
       [&](Plot& p) { p.line("CT expansions", series(w.ct_per_call), IM_COL32(170, 120, 255, 255), 2); });

@@ -21,7 +21,7 @@
 namespace weecbs {
 
 constexpr int kTraceMajor = 1;
-constexpr int kTraceMinor = 2;  // 1.1: a search's "r", params' "r_adaptive"; 1.2: a search's "w_h"
+constexpr int kTraceMinor = 3;  // 1.1: a search's "r", params' "r_adaptive"; 1.2: a search's "w_h"; 1.3: result's "restart_at"
 constexpr const char* kTraceFormat = "weecbs-trace";
 
 struct TracePath {
