@@ -270,6 +270,16 @@ def open_chains(name, rows):
     return [(c, st) for c, st in states if not st.finished]
 
 
+def pool_note(names, by_sweep):
+    """A pool over a sweep still running is no verdict yet: the line that says so ([] when every
+    pooled sweep is finished or not shipped in bench/sweeps)."""
+    partial = [n for n in names if open_chains(n, by_sweep[n])]
+    if not partial:
+        return []
+    return [f"**Not a verdict yet:** {', '.join(f'`{n}`' for n in partial)} still in progress "
+            "(its own section says what is open); the tables pool the runs done so far.", ""]
+
+
 def progress_note(name, rows):
     """For a sweep shipped in bench/sweeps whose runs are not all done: what is still open, so
     that a table over a partial sweep is read as one."""
@@ -399,10 +409,7 @@ def write(csv_paths, out_dir, preamble=None, title="Benchmark results", plots_on
     for k, (label, names) in enumerate(pools, 1):
         prows = OR.pool_rows(by_sweep, label, names)
         sec = OR.pooled_section(prows, label, names)
-        partial = [n for n in names if open_chains(n, by_sweep[n])]
-        if partial:  # a pool over a sweep still running is no verdict yet
-            sec[4:4] = [f"**Not a verdict yet:** {', '.join(f'`{n}`' for n in partial)} still in progress "
-                        "(its own section says what is open); the tables pool the runs done so far.", ""]
+        sec[4:4] = pool_note(names, by_sweep)
         md += sec
         if plots_on:
             md += _oracle_plots(prows, out_dir, f"pooled-{k}", f"pooled: {label}") + [""]

@@ -156,6 +156,20 @@ class Oracle(unittest.TestCase):
             with self.assertRaises(ValueError):
                 report.parse_pools([bad])
 
+    def test_pool_note(self):
+        # a pool is marked "Not a verdict yet" naming exactly the pooled sweeps with open chains
+        by = {"done": [], "running": [], "unshipped": []}
+        chains = {"done": [], "running": [("chain", "state")], "unshipped": None}
+        saved = report.open_chains
+        report.open_chains = lambda name, rows: chains[name]
+        try:
+            self.assertEqual(report.pool_note(["done", "unshipped"], by), [])
+            note = report.pool_note(["done", "running", "unshipped"], by)
+        finally:
+            report.open_chains = saved
+        self.assertTrue(note[0].startswith("**Not a verdict yet:** `running` still in progress"))
+        self.assertNotIn("`done`", note[0])
+
     def test_no_adaptive_rows(self):
         self.assertIsNone(oracle.compare([r for r in ROWS if r["r"] != "adaptive"]))
         self.assertAlmostEqual(oracle.compare(ROWS[:4])["median_oracle"], 0.8)
