@@ -134,6 +134,10 @@ class Search {
   int root_next_ = 0;
   int root_ = 0;            // the current root (a restart adds a second one)
   bool restarted_ = false;  // --r adaptive: the search has started again at r = inf, w_h = 1
+  // The current tree's own LB (the focal and bypass bounds use it); stats_.lb is the best proven
+  // over both trees. Equal but after a restart.
+  int64_t tree_lb_ = 0;
+  int seed_base_ = 0;  // search ids before the restart: the second tree's searches draw EECBS's ties
 
   DistanceTables dist_;
   PathStore store_;

@@ -36,6 +36,8 @@ void Search::begin() {
   root_next_ = 0;
   root_ = 0;
   restarted_ = false;
+  tree_lb_ = 0;
+  seed_base_ = 0;
   dist_.cells = g.cells();
   dist_.data.resize(static_cast<size_t>(g.cells()) * k);  // every entry is written by a BFS
   bfs_ = std::make_unique<GridBfs>(g);
@@ -204,6 +206,7 @@ void Search::step_root() {
   }
   if (stats_.status != Status::Running) return;
   root.h_hat = 0;
+  tree_lb_ = root.lb;
   if (restarted_) {  // the first root's numbers stand; LB stays the best proven one
     stats_.lb = std::max<int64_t>(stats_.lb, root.lb);
     ++stats_.hl_generated;
@@ -237,6 +240,7 @@ void Search::restart() {
   for (CTNode& n : nodes_) release_conflicts(n);  // the old CT is not searched again
   queues_.reset(opt_.high_level, opt_.policy.w_so);
   err_cost_sum_ = err_dist_sum_ = 0, err_count_ = 0;
+  seed_base_ = search_id_;
   CTNode& root = new_node(-1);
   root.h_computed = true;
   root_ = root.id;
@@ -348,7 +352,7 @@ bool Search::plan(int agent, int node_id, bool soft, PathDelta& out) {
   q.others = soft ? &table_ : nullptr;
   q.target_conflicts = opt_.target_conflicts;
   const int sid = search_id_++;
-  q.seed = opt_.seed * 0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(sid);
+  q.seed = opt_.seed * 0x9e3779b97f4a7c15ULL + static_cast<uint64_t>(sid - seed_base_);
   if (opt_.memory_limit_mb > 0) {
     const size_t limit = static_cast<size_t>(opt_.memory_limit_mb) << 20, used = memory_bytes();
     q.max_nodes = used >= limit ? 0 : (limit - used) / 160;
@@ -449,10 +453,12 @@ void Search::step_search() {
       return;
     }
     if (restart_due(q)) {
+      stats_.lb = std::max<int64_t>(stats_.lb, static_cast<int64_t>(std::ceil(lb - 1e-6)));
       restart();
       return;
     }
-    stats_.lb = std::max<int64_t>(stats_.lb, static_cast<int64_t>(std::ceil(lb - 1e-6)));
+    tree_lb_ = std::max<int64_t>(tree_lb_, static_cast<int64_t>(std::ceil(lb - 1e-6)));
+    stats_.lb = std::max(stats_.lb, tree_lb_);
   }
   CTNode& n = nodes_[id];
   // h is computed lazily when a node is selected (EECBS: only from CLEANUP, else its
@@ -598,7 +604,7 @@ int Search::try_bypass(int id, int cid) {
   const CTNode& n = nodes_[id];
   const CTNode& c = nodes_[cid];
   const double w = opt_.policy.w_so;
-  const double lb = static_cast<double>(stats_.lb);
+  const double lb = static_cast<double>(tree_lb_);
   if (static_cast<double>(c.cost) > w * lb + kEps || c.d >= n.d) return -1;
   for (const PathDelta& d : c.deltas)
     if (d.path.cost() > w * cur_lb_[d.agent] + kEps) return -1;

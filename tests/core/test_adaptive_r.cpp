@@ -342,4 +342,11 @@ TEST_CASE("adaptive r: once the high level leaves FOCAL the search starts again 
   a.solve();
   b.solve();
   testing::require_same_run(a, b);
+  // the second tree is EECBS's run at the same seed: its searches draw EECBS's ties and its
+  // bounds use its own LB
+  const Stats e = testing::solve_checked(inst, testing::options(HighLevel::EECBS, LowLevelKind::Focal, 1.01));
+  REQUIRE(e.restart_at == -1);
+  CHECK(st.hl_expanded - st.restart_at == e.hl_expanded);
+  CHECK(st.cost == e.cost);
+  CHECK(st.lb >= e.lb);
 }
