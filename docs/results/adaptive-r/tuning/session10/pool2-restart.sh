@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# At w_so 2 the restart (d0d71b9) can change only the adaptive runs of adaptive-r-pool2 that left
+# At w_so 2 the restart (d0d71b9, d8883d3) can change only the adaptive runs of adaptive-r-pool2 that left
 # FOCAL (from_open + from_cleanup > 0); all of them timed out with f4ddc67. Reruns those with
-# d0d71b9 (30 s of CPU, as the sweep) and prints them beside r = 5's and EECBS's runs of the CSV.
+# $NEW_COMMIT (default d8883d3; 30 s of CPU, as the sweep) and prints them beside r = 5's and EECBS's runs of the CSV.
 # Usage (from the repository): docs/results/adaptive-r/tuning/session10/pool2-restart.sh > docs/results/adaptive-r/tuning/session10/pool2-restart.out
 set -euo pipefail
 B=${WEECBS_BENCH_DIR:-../shared/mapf-bench}
-NEW=$(bench/snapshot.sh d0d71b9)
+NEW=$(bench/snapshot.sh "${NEW_COMMIT:-d8883d3}")
 python3 - <<'PY' > /tmp/pool2-restart.$$
 import csv
 rows = list(csv.DictReader(open('docs/results/adaptive-r/runs/adaptive-r-pool2.csv')))
@@ -21,7 +21,7 @@ for k, s in sorted(by.items()):
             print(a['map'], a['scen'], a['agents'], seed, f(a), f(s.get('WF r=5' + tail)),
                   f(s.get('EECBS')) if seed == '0' else '-')
 PY
-echo "map scen agents seed | f4ddc67 adaptive | r = 5 | EECBS | d0d71b9 adaptive status:runtime_s restart_at hl_expanded"
+echo "map scen agents seed | f4ddc67 adaptive | r = 5 | EECBS | $(basename "$(dirname "$NEW")") adaptive status:runtime_s restart_at hl_expanded"
 while read -r m s k seed old r5 ee; do
   out=$(mktemp)
   rm -f "$out"
