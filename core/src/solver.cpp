@@ -452,13 +452,12 @@ void Search::step_search() {
       finish(Status::NoSolution);
       return;
     }
-    if (restart_due(q)) {
-      stats_.lb = std::max<int64_t>(stats_.lb, static_cast<int64_t>(std::ceil(lb - 1e-6)));
+    tree_lb_ = std::max<int64_t>(tree_lb_, static_cast<int64_t>(std::ceil(lb - 1e-6)));
+    stats_.lb = std::max(stats_.lb, tree_lb_);
+    if (restart_due(q)) {  // the new root sets tree_lb_ again
       restart();
       return;
     }
-    tree_lb_ = std::max<int64_t>(tree_lb_, static_cast<int64_t>(std::ceil(lb - 1e-6)));
-    stats_.lb = std::max(stats_.lb, tree_lb_);
   }
   CTNode& n = nodes_[id];
   // h is computed lazily when a node is selected (EECBS: only from CLEANUP, else its

@@ -104,8 +104,8 @@ void BreakScanner::on_choice(const TraceData& d, int pos, int node, std::vector<
   const TraceNode& x = d.nodes[node];
   admit(d, pos);
   while (!open_.empty()) {
-    const TraceNode& t = d.nodes[open_.top().second];
-    if ((t.expansion >= 0 && t.expansion < pos) || open_.top().second < tree_root_)
+    const int n = open_.top().second;
+    if (leaves_frontier(n, d.nodes[n].expansion, pos, tree_root_))
       open_.pop();
     else
       break;

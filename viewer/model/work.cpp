@@ -106,13 +106,12 @@ void build_work(const Run& run, WorkSeries& w) {
   int64_t cum = w.root_pops;
   const int root2 = restart_root(d);
   int restart_pos = S;  // the first choice in the second tree
-  if (root2 >= 0)
+  if (root2 >= 0) {
     for (int e = 0; e < S; ++e)
       if (run.sequence[e] >= root2) {
         restart_pos = e;
         break;
       }
-  if (root2 >= 0) {
     w.restart_choice = restart_pos < S ? restart_pos : -1;
     for (int s = 0; s < ns && w.restart_call < 0; ++s)
       if (d.searches[s].node >= root2) w.restart_call = s;
@@ -134,9 +133,9 @@ void build_work(const Run& run, WorkSeries& w) {
   for (int e = 0; e < S; ++e) {
     for (int n : enters[static_cast<size_t>(e)]) open.push({static_cast<double>(d.nodes[n].lb + d.nodes[n].h), n});
     while (!open.empty()) {
-      const int pos = run.sequence_pos[open.top().second];
-      if ((pos >= 0 && pos < e) || (e >= restart_pos && open.top().second < root2))
-        open.pop();  // chosen before, or left behind by a restart: no longer open
+      const int n = open.top().second;
+      if (leaves_frontier(n, run.sequence_pos[n], e, e >= restart_pos ? root2 : 0))
+        open.pop();
       else
         break;
     }
@@ -153,7 +152,7 @@ void build_work(const Run& run, WorkSeries& w) {
 
 int restart_root(const TraceData& d) {
   for (size_t n = 1; n < d.nodes.size(); ++n)
-    if (d.nodes[n].recorded && d.nodes[n].parent < 0) return static_cast<int>(n);
+    if (d.nodes[n].recorded && is_restart_root(d.nodes[n], static_cast<int>(n))) return static_cast<int>(n);
   return -1;
 }
 

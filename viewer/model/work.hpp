@@ -62,7 +62,13 @@ inline bool enters_frontier(const TraceNode& n) {
 }
 // A restart (--r adaptive, Stats::restart_at) starts a second CT: its root (parent -1, id > 0)
 // is open from the first choice in it on, and every node of the first tree is closed from then.
+inline bool is_restart_root(const TraceNode& n, int id) { return n.parent < 0 && id > 0; }
 // The second root's id (-1: no restart).
 int restart_root(const TraceData& d);
+// A node leaves the frontier once it was chosen (at choice `chosen`, -1: never) before choice
+// `pos`, or once it is older than the newest root admitted (`tree_root`: 0, or a restart's).
+inline bool leaves_frontier(int node, int chosen, int pos, int tree_root) {
+  return (chosen >= 0 && chosen < pos) || node < tree_root;
+}
 
 }  // namespace weecbs::viewer

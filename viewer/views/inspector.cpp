@@ -2,6 +2,7 @@
 
 #include "model/describe.hpp"
 #include "model/navigate.hpp"
+#include "model/work.hpp"
 #include "views/palette.hpp"
 #include "views/probe.hpp"
 #include "views/widgets.hpp"
@@ -116,7 +117,7 @@ void draw_inspector(Run& run) {
   }
 
   auto cons = d.constraints_of(id);
-  section(n.parent < 0 && id > 0
+  section(is_restart_root(n, id)
               ? "restart root (no constraint): the high level left FOCAL, the search began again at r = inf, w_h = 1"
           : n.parent < 0 ? "root (no constraint)"
                          : (cons.empty() ? "no new constraint (bypass)" : "constraint added"));
