@@ -35,15 +35,14 @@ def chain_state(sweep, chain, done):
 
 
 def pending(sweep, done):
-    """All runs that may start now, interleaved across chains so workers spread over maps."""
+    """All runs that may start now, interleaved across chains so workers spread over maps and
+    settings: by the run's place in its level (its scen), then by chain. The order is fixed by
+    the sweep, not by what finished, so a sweep stopped part way holds every setting of its
+    first scens (whole instances), not whole chains."""
     states = [chain_state(sweep, c, done) for c in sweep.chains]
-    out = []
-    queues = [s.ready for s in states if s.ready]
-    while queues:
-        nxt = []
-        for q in queues:
-            out.append(q[0])
-            if len(q) > 1:
-                nxt.append(q[1:])
-        queues = nxt
-    return out, sum(s.remaining for s in states), all(s.finished for s in states)
+    keyed = []
+    for ci, (c, st) in enumerate(zip(sweep.chains, states)):
+        place = {s: i for i, s in enumerate(c.scens)}
+        keyed += [((place[r.scen], ci), r) for r in st.ready]
+    keyed.sort(key=lambda kr: kr[0])
+    return [r for _, r in keyed], sum(s.remaining for s in states), all(s.finished for s in states)

@@ -72,6 +72,14 @@ class StopRule(unittest.TestCase):
         self.assertEqual(left, 40)
         self.assertFalse(finished)
 
+    def test_pending_keeps_its_order_as_runs_finish(self):
+        # m's first run done: n's first scen still comes before m's second, so a stopped sweep
+        # holds both maps' first scens rather than all of m
+        sw = S.parse(dict(DOC, maps=["m", "n"]), None, check_files=False)
+        first = protocol.pending(sw, {})[0][0]
+        ready, _, _ = protocol.pending(sw, {first.run_id: {"status": "solved"}})
+        self.assertEqual([(r.map, r.scen) for r in ready[:3]], [("n", 1), ("m", 2), ("n", 2)])
+
 
 
 class ReportProgress(unittest.TestCase):
