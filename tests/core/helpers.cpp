@@ -24,13 +24,26 @@ std::string bench_scen(const std::string& name, int i, const char* kind) {
 }
 std::string source_path(const std::string& rel) { return std::string(WEECBS_SOURCE_DIR) + "/" + rel; }
 
-std::string temp_path(const std::string& name) {
-  static std::string dir = [] {
+namespace {
+// The test process's scratch folder, removed when the process exits (it used to stay behind: one
+// per test run in /tmp).
+struct TempDir {
+  std::string path;
+  TempDir() {
     auto d = std::filesystem::temp_directory_path() / ("weecbs-tests-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
-    return d.string();
-  }();
-  return dir + "/" + name;
+    path = d.string();
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+}  // namespace
+
+std::string temp_path(const std::string& name) {
+  static const TempDir dir;
+  return dir.path + "/" + name;
 }
 
 std::string write_temp(const std::string& name, const std::string& content) {
