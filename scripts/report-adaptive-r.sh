@@ -7,7 +7,8 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 runs="$root/docs/results/adaptive-r/runs"
 main=(check lowwso-check heldout lowwso-heldout heldout2 heldout3 heldout2b heldout4 lowwso-heldout2
-      heldout5 scens3-10 lowwso-heldout3 pool2 lowwso-seeds-a lowwso-seeds-b lowwso-restart even even-small lowwso-even)
+      heldout5 scens3-10 lowwso-heldout3 pool2 lowwso-seeds-a lowwso-seeds-b lowwso-restart even even-small lowwso-even
+      even2 lowwso-even2)
 reps=(check heldout3 heldout2b heldout4 heldout5 scens3-10 pool2 even)
 csvs=() repeats=()
 for s in "${main[@]}"; do
@@ -38,6 +39,14 @@ fi
 # (declared in bench/sweeps/adaptive-r-lowwso-seeds-a.toml before the runs).
 if have lowwso-seeds-a lowwso-seeds-b; then
   pools+=(--pool "below w_so 2 at seeds 0-2, every held-out set's instances (f4ddc67)=adaptive-r-lowwso-seeds-a,adaptive-r-lowwso-seeds-b")
+fi
+# The rule of d8883d3 on every even scen but the count-choosing scens 1-2 (3-14 seen by session
+# 11's tuning after its verdict; 15-25 clean).
+if have even even2; then
+  pools+=(--pool "the rule of d8883d3 at w_so 2, even scens 3-25=adaptive-r-even,adaptive-r-even2")
+fi
+if have lowwso-even lowwso-even2; then
+  pools+=(--pool "the rule of d8883d3 below w_so 2, even scens 3-25=adaptive-r-lowwso-even,adaptive-r-lowwso-even2")
 fi
 exec "$root/bench/bench" report "${csvs[@]}" ${repeats:+--repeats "${repeats[@]}"} "${pools[@]}" \
   --out "$root/docs/results/adaptive-r" --preamble "$root/docs/results/adaptive-r/preamble.md" --title "Adaptive r" "$@"
