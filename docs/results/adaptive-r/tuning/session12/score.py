@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-# Usage: score.py ../../runs/SWEEP.csv variants.csv  (as ../session11/score.py, all maps)
-"""Scores variants.csv against r = 5 (and the oracle by LL nodes) of adaptive-r-even.csv, per map and overall."""
+# Usage: score.py ../../runs/SWEEP.csv variants.csv  (../session11/score.py calls this)
+"""Scores variants.csv against r = 5 (and the oracle by LL nodes) of a committed sweep CSV, per map and overall."""
 import csv, collections, math, sys
 ref = collections.defaultdict(dict)
 for r in csv.DictReader(open(sys.argv[1])):
