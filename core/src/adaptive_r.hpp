@@ -14,7 +14,12 @@
 // Calls are compared per unit of the agent's start-goal distance d (cost / (d + 1)).
 //
 // It walks a ladder of r values, starting at the paper's default r = 5. The root's searches
-// all use it (no price is known yet). After kWarmup expansions every kExplorePeriod-th call
+// all use it (no price is known yet), and so does every search until the CT has expanded as
+// many nodes as the instance has agents (at least kWarmup): a solve that needs fewer is
+// mostly its root's work, which a walk cannot cheapen, while its probes' paths would send
+// the CT down another course, good or bad by chance; such a solve runs at r = 5 throughout
+// (w_h's scaling and the restart, below, still apply). Many expansions are r = 5's own sign that its paths leave conflicts the high
+// level resolves slowly, where another r can pay. From then on every kExplorePeriod-th call
 // tries a neighbour on the ladder (the same neighbour for kSamples probes, then the other
 // side). Each probe is paired with the current r's call just before it: late calls cost more
 // than early ones (more constraints, more paths to conflict with), and call costs are
@@ -41,7 +46,7 @@ class AdaptiveR {
   static constexpr int kArms = 9;
   static constexpr double kLadder[kArms] = {1, 2, 3, 4, 5, 8, 16, 32, std::numeric_limits<double>::infinity()};
   static constexpr int kStartArm = 4;       // r = 5, the paper's default
-  static constexpr int kWarmup = 8;         // CT expansions before the first probe
+  static constexpr int kWarmup = 8;         // CT expansions before the first probe, at least
   static constexpr int kExplorePeriod = 8;  // then every 8th call tries a neighbour
   static constexpr int kSamples = 8;        // a neighbour's samples before it is judged
   static constexpr double kMargin = 0.1;    // it must be 10% cheaper to be taken
@@ -51,6 +56,7 @@ class AdaptiveR {
     int64_t ll_nodes = 0;          // low-level nodes, planning and heuristic
     int64_t root_conflicts = 0;    // conflicts of the root (valid once ct_expanded > 0)
     int64_t fewest_conflicts = 0;  // the fewest conflicts of any expanded node
+    int64_t agents = 0;            // the instance's agents: the walk waits for as many expansions
   };
   // The arm (index into kLadder) for the next planning search.
   int choose(const Work& w);

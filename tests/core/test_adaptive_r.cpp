@@ -94,6 +94,44 @@ TEST_CASE("adaptive r: the rule starts at r = 5, holds it at the root, probes ne
   CHECK(greedy == 200 - probes);
 }
 
+TEST_CASE("adaptive r: the walk waits for as many CT expansions as the instance has agents", "[adaptive]") {
+  // The calls of the test above, for an instance of 60 agents: no probe before the 60th
+  // expansion, then the same walk to r = 8.
+  const int a8 = arm_of(8);
+  AdaptiveR a;
+  int first_probe = -1, expansions_then = -1;
+  for (int call = 0; call < 450; ++call) {
+    AdaptiveR::Work w;
+    w.ct_expanded = 1 + call / 2;
+    w.ll_nodes = 20000 + 300 * call;
+    w.root_conflicts = 400;
+    w.fewest_conflicts = 400 - call;
+    w.agents = 60;
+    const int arm = a.choose(w);
+    if (arm != AdaptiveR::kStartArm && first_probe < 0) {
+      first_probe = call;
+      expansions_then = static_cast<int>(w.ct_expanded);
+    }
+    a.observe(arm, arm == a8 ? 100 : arm < a8 ? 400 : 800, arm == a8 ? 1 : arm < a8 ? 2 : 0, 9);
+  }
+  REQUIRE(first_probe >= 0);
+  CHECK(expansions_then >= 60);
+  CHECK(expansions_then <= 60 + AdaptiveR::kExplorePeriod);
+  CHECK(a.best() == a8);
+}
+
+TEST_CASE("adaptive r: a solve with fewer CT expansions than agents is r = 5's run", "[adaptive]") {
+  // random-32-32-20, 100 agents, w_so 2: the solve ends well inside the budget (w_h is the
+  // user's throughout) and within fewer expansions than agents, so it never leaves r = 5.
+  Instance inst = load_instance(testing::bench_map("random-32-32-20"), testing::bench_scen("random-32-32-20", 1), 100);
+  Solver adapt(inst, adaptive(HighLevel::EECBS, 2));
+  Solver fixed(inst, testing::options(HighLevel::EECBS, LowLevelKind::WF, 2, 5, 8, 60));
+  adapt.solve();
+  fixed.solve();
+  REQUIRE(adapt.stats().hl_expanded < inst.agents());
+  testing::require_same_run(adapt, fixed);
+}
+
 TEST_CASE("adaptive r: a conflict's price holds the cascade (net conflicts resolved)", "[adaptive]") {
   // The same calls as above, but the search resolves conflicts slowly (one per 20 expansions'
   // worth of nodes): conflicts are dear, and the walk climbs to r = 16 (no conflicts).
@@ -181,7 +219,8 @@ TEST_CASE("adaptive r: the same seed gives the same run", "[adaptive][determinis
 }
 
 TEST_CASE("adaptive r: the trace records each search's r, file and live, and round-trips", "[adaptive][trace]") {
-  Instance inst = load_instance(testing::bench_map("random-32-32-20"), testing::bench_scen("random-32-32-20", 1), 100);
+  // 250 agents: the solve expands more CT nodes than that, so the walk starts
+  Instance inst = load_instance(testing::bench_map("random-32-32-20"), testing::bench_scen("random-32-32-20", 1), 250);
   const SolverOptions o = adaptive(HighLevel::EECBS, 2);
   TraceOptions to;
   to.path = testing::temp_path("adaptive.json");
