@@ -2,7 +2,7 @@
 """Variants of the adaptive walk (the environment variables of variant.patch) on the instances of
 a committed sweep (seen data: an exploration, not a check): every (map, scen, agents) the CSV's
 adaptive rows ran, w_so 2, w_h 8, seed 0, 30 s of CPU, 2 at a time; one row per run in OUT.csv,
-scored by score.py. SKIP_MAPS=a,b leaves those maps out.
+scored by score.py. SKIP_MAPS=a,b leaves those maps out; W_SO sets w_so (2 unless set).
 Usage: variants.py SOLVER DATA SWEEP.csv OUT.csv NAME=ENV:VALUE,...   (SOLVER: built with
 variant.patch; `base=` runs the defaults, which must give the CSV's LL nodes)"""
 import concurrent.futures as cf, csv, os, re, subprocess, sys
@@ -21,7 +21,7 @@ for name, envs in variants:
 def run(j):
     name, m, kind, s, k, env = j
     p = subprocess.run([solver, "-m", f"{data}/maps/{m}.map", "-a", f"{data}/scen-{kind}/{m}-{kind}-{s}.scen", "-k", str(k),
-                        "--high-level", "eecbs", "--low-level", "wf", "-w", "2", "--wh", "8", "--r", "adaptive",
+                        "--high-level", "eecbs", "--low-level", "wf", "-w", os.environ.get("W_SO", "2"), "--wh", "8", "--r", "adaptive",
                         "--seed", "0", "-t", "30", "--clock", "cpu"], env=env, capture_output=True, text=True)
     line = p.stdout.strip().splitlines()[-1]
     st = line.split()[0]
