@@ -9,6 +9,15 @@
 Usage: scripts/gen-instances.py [OUTDIR]   (default: maps/ of this checkout)
 Deterministic (fixed seeds, Python's own PRNG); only the largest connected component is kept
 free so every start reaches every goal. Starts and goals are distinct cells.
+
+  scripts/gen-instances.py --fresh DATA OUT [FIRST LAST]
+writes scens no benchmark run has seen for the maps of DATA (../shared/mapf-bench): OUT/maps/
+links to DATA/maps/, OUT/scen-fresh/<map>-fresh-<i>.scen for i in FIRST..LAST (default 1..5),
+as many rows as DATA's random scen 1 of that map, drawn as MovingAI's random scens are: starts
+distinct, goals distinct, both uniform over the map's largest 4-connected component, no agent's
+goal its own start; the last column is the 4-connected shortest path length (MovingAI's is the
+octile one, which no solver here reads). Seeded by map and index: the same files every time.
+A bench sweep runs them with scen_kind = "fresh" and `--data OUT`.
 """
 import os
 import random
@@ -125,7 +134,73 @@ def den_map(seed):
     return g
 
 
+def read_map(path):
+    with open(path) as f:
+        lines = f.read().split('\n')
+    at = lines.index('map') + 1
+    h = int(lines[1].split()[1])
+    return [['.' if ch in '.GS' else '@' for ch in row] for row in lines[at:at + h]]
+
+
+def bfs_all(free, w, h, start):
+    """4-connected distances from start over the flat free mask (-1: unreachable)."""
+    d = [-1] * (w * h)
+    d[start] = 0
+    q = [start]
+    for v in q:
+        nd = d[v] + 1
+        x = v % w
+        for n in (v - w, v + w, v - 1 if x > 0 else -1, v + 1 if x < w - 1 else -1):
+            if 0 <= n < w * h and free[n] and d[n] < 0:
+                d[n] = nd
+                q.append(n)
+    return d
+
+
+def fresh(data, out, first, last):
+    os.makedirs(os.path.join(out, 'maps'), exist_ok=True)
+    os.makedirs(os.path.join(out, 'scen-fresh'), exist_ok=True)
+    for fname in sorted(os.listdir(os.path.join(data, 'maps'))):
+        if not fname.endswith('.map'):
+            continue
+        name = fname[:-4]
+        link = os.path.join(out, 'maps', fname)
+        if not os.path.lexists(link):
+            os.symlink(os.path.abspath(os.path.join(data, 'maps', fname)), link)
+        with open(os.path.join(data, 'scen-random', f'{name}-random-1.scen')) as f:
+            rows = sum(1 for line in f) - 1
+        grid = read_map(os.path.join(data, 'maps', fname))
+        h, w = len(grid), len(grid[0])
+        cells = sorted(largest_component(grid))
+        free = [False] * (w * h)
+        for r, c in cells:
+            free[r * w + c] = True
+        for i in range(first, last + 1):
+            rng = random.Random(f'fresh-{name}-{i}')
+            starts = rng.sample(cells, rows)
+            goals = rng.sample(cells, rows)
+            for a in range(rows):  # no goal on its own start: swap with the next agent's goal
+                if goals[a] == starts[a]:
+                    b = (a + 1) % rows
+                    goals[a], goals[b] = goals[b], goals[a]
+            path = os.path.join(out, 'scen-fresh', f'{name}-fresh-{i}.scen')
+            tmp = path + '.tmp'
+            with open(tmp, 'w') as f:
+                f.write('version 1\n')
+                for a, ((sr, sc), (gr, gc)) in enumerate(zip(starts, goals)):
+                    dist = bfs_all(free, w, h, sr * w + sc)[gr * w + gc]
+                    f.write(f'{a // 10}\t{fname}\t{w}\t{h}\t{sc}\t{sr}\t{gc}\t{gr}\t{dist}\n')
+            os.replace(tmp, path)
+            print(path)
+
+
 def main():
+    if len(sys.argv) > 1 and sys.argv[1] == '--fresh':
+        if len(sys.argv) not in (4, 6):
+            sys.exit('usage: gen-instances.py --fresh DATA OUT [FIRST LAST]')
+        first, last = (int(sys.argv[4]), int(sys.argv[5])) if len(sys.argv) == 6 else (1, 5)
+        fresh(sys.argv[2], sys.argv[3], first, last)
+        return
     here = os.path.dirname(os.path.abspath(__file__))
     outdir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, '..', 'maps')
     write(outdir, 'gen-random-32x32', random_map(20241), 120, 7)
