@@ -8,7 +8,7 @@ from . import collect, engine, gnu_parallel, paths, slurm, solvers, sweep as S, 
 
 
 def _common(p):
-    p.add_argument("--data", default=None, help="folder with maps/, scen-random/, scen-even/ "
+    p.add_argument("--data", default=None, help="folder with maps/ and scen-<kind>/ (scen-random/, scen-even/, ...) "
                    "(default $WEECBS_BENCH_DIR or ../shared/mapf-bench)")
     p.add_argument("--solver", default=None, help="weecbs binary (default build/core/weecbs)")
     p.add_argument("--kind", choices=solvers.KINDS, help="run every setting with this solver kind (default: each "

@@ -18,8 +18,9 @@
 // many nodes as the instance has agents (at least kWarmup): a solve that needs fewer is
 // mostly its root's work, which a walk cannot cheapen, while its probes' paths would send
 // the CT down another course, good or bad by chance; such a solve runs at r = 5 throughout
-// (w_h's scaling and the restart, below, still apply). Many expansions are r = 5's own sign that its paths leave conflicts the high
-// level resolves slowly, where another r can pay. From then on every kExplorePeriod-th call
+// (w_h's scaling and the restart, below, still apply). Many expansions are r = 5's own sign
+// that its paths leave conflicts the high level resolves slowly, where another r can pay.
+// From then on every kExplorePeriod-th call
 // tries a neighbour on the ladder (the same neighbour for kSamples probes, then the other
 // side). Each probe is paired with the current r's call just before it: late calls cost more
 // than early ones (more constraints, more paths to conflict with), and call costs are
