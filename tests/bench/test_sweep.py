@@ -157,7 +157,11 @@ class ShippedSweeps(unittest.TestCase):
         self.assertGreaterEqual(len(files), 10)
         data = os.environ.get("WEECBS_BENCH_DIR")
         for f in files:
-            sw = S.load(f, data, check_files=bool(data and os.path.isdir(data)))
+            sw = S.load(f, None, check_files=False)
+            # against the data's files where it holds the sweep's scen kind (not the generated
+            # "fresh" scens of scripts/gen-instances.py --fresh, which live in their own folder)
+            if data and os.path.isdir(os.path.join(data, f"scen-{sw.scen_kind}")):
+                sw = S.load(f, data, check_files=True)
             self.assertTrue(sw.chains, f)
             # a baseline for every method
             self.assertTrue(all(c.setting.is_baseline or c.setting.baseline for c in sw.chains), f)
