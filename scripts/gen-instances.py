@@ -53,20 +53,6 @@ def largest_component(grid):
     return best
 
 
-def bfs_dist(grid, start):
-    h, w = len(grid), len(grid[0])
-    d = {start: 0}
-    q = deque([start])
-    while q:
-        y, x = q.popleft()
-        for dy, dx in ((1, 0), (-1, 0), (0, 1), (0, -1)):
-            n = (y + dy, x + dx)
-            if 0 <= n[0] < h and 0 <= n[1] < w and grid[n[0]][n[1]] == '.' and n not in d:
-                d[n] = d[(y, x)] + 1
-                q.append(n)
-    return d
-
-
 def write(outdir, name, grid, rows, seed):
     h, w = len(grid), len(grid[0])
     free = largest_component(grid)
@@ -87,8 +73,9 @@ def write(outdir, name, grid, rows, seed):
             f.write(''.join(r) + '\n')
     with open(os.path.join(outdir, name + '.scen'), 'w') as f:
         f.write('version 1\n')
+        free = [ch == '.' for row in grid for ch in row]
         for i, ((sr, sc), (gr, gc)) in enumerate(pairs):
-            dist = bfs_dist(grid, (sr, sc))[(gr, gc)]
+            dist = bfs_all(free, w, h, sr * w + sc)[gr * w + gc]
             f.write(f'{i // 10}\t{name}.map\t{w}\t{h}\t{sc}\t{sr}\t{gc}\t{gr}\t{dist}\n')
 
 
