@@ -14,12 +14,16 @@
 // Calls are compared per unit of the agent's start-goal distance d (cost / (d + 1)).
 //
 // It walks a ladder of r values, starting at the paper's default r = 5. The root's searches
-// all use it (no price is known yet), and so does every search until the CT has expanded as
-// many nodes as the instance has agents (at least kWarmup): a solve that needs fewer is
-// mostly its root's work, which a walk cannot cheapen, while its probes' paths would send
-// the CT down another course, good or bad by chance; such a solve runs at r = 5 throughout
-// (w_h's scaling and the restart, below, still apply). Many expansions are r = 5's own sign
-// that its paths leave conflicts the high level resolves slowly, where another r can pay.
+// all use it (no price is known yet), and so does every search until the CT has expanded
+// walk_from(agents, w_so) nodes. From w_so 2 on that is as many as the instance has agents
+// (at least kWarmup): a solve that needs fewer is mostly its root's work, which a walk cannot
+// cheapen, while its probes' paths would send the CT down another course, good or bad by
+// chance; such a solve runs at r = 5 throughout (w_h's scaling and the restart, below, still
+// apply). Many expansions are r = 5's own sign that its paths leave conflicts the high level
+// resolves slowly, where another r can pay. Below w_so 2 the walk starts after kWarmup
+// expansions: there w_h is lowered (w_h_for) and the CT, held near LB, expands many nodes
+// per conflict, and waiting for as many as the agents lost solves at w_so 1.1 that the early
+// walk made (docs/solver.md, "Fourteenth session").
 // From then on every kExplorePeriod-th call
 // tries a neighbour on the ladder (the same neighbour for kSamples probes, then the other
 // side). Each probe is paired with the current r's call just before it: late calls cost more
@@ -57,8 +61,13 @@ class AdaptiveR {
     int64_t ll_nodes = 0;          // low-level nodes, planning and heuristic
     int64_t root_conflicts = 0;    // conflicts of the root (valid once ct_expanded > 0)
     int64_t fewest_conflicts = 0;  // the fewest conflicts of any expanded node
-    int64_t agents = 0;            // the instance's agents: the walk waits for as many expansions
+    int64_t walk_from = kWarmup;   // the CT expansions before the first probe (walk_from())
   };
+  // The CT expansions before the walk's first probe: as many as the instance has agents from
+  // w_so 2 on, kWarmup below (and at least kWarmup).
+  static int64_t walk_from(int64_t agents, double w_so) {
+    return w_so >= 2 ? std::max<int64_t>(kWarmup, agents) : kWarmup;
+  }
   // The arm (index into kLadder) for the next planning search.
   int choose(const Work& w);
   // The search run with `arm` found a path: `expanded` pops, `conflicts` left, for an agent

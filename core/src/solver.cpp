@@ -369,7 +369,7 @@ bool Search::plan(int agent, int node_id, bool soft, PathDelta& out) {
     AdaptiveR::Work& w = adaptive_work_;
     w.ct_expanded = node_id > 0 ? std::max<int64_t>(1, stats_.hl_expanded) : 0;  // 0: a root search
     w.ll_nodes = stats_.ll_expanded + stats_.heuristic_ll_expanded;
-    w.agents = inst_.agents();
+    w.walk_from = AdaptiveR::walk_from(inst_.agents(), opt_.policy.w_so);
     if (node_id > 0) {  // a child of the expanded node nodes_[node_id].parent
       if (w.root_conflicts == 0) w.root_conflicts = w.fewest_conflicts = nodes_[0].num_conflicts;
       w.fewest_conflicts = std::min<int64_t>(w.fewest_conflicts, nodes_[nodes_[node_id].parent].num_conflicts);

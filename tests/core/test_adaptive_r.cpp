@@ -94,9 +94,15 @@ TEST_CASE("adaptive r: the rule starts at r = 5, holds it at the root, probes ne
   CHECK(greedy == 200 - probes);
 }
 
-TEST_CASE("adaptive r: the walk waits for as many CT expansions as the instance has agents", "[adaptive]") {
-  // The calls of the test above, for an instance of 60 agents: no probe before the 60th
-  // expansion, then the same walk to r = 8.
+TEST_CASE("adaptive r: from w_so 2 on the walk waits for as many CT expansions as the instance has agents, below 2 for kWarmup",
+          "[adaptive]") {
+  CHECK(AdaptiveR::walk_from(60, 2) == 60);
+  CHECK(AdaptiveR::walk_from(600, 4) == 600);
+  CHECK(AdaptiveR::walk_from(3, 2) == AdaptiveR::kWarmup);
+  CHECK(AdaptiveR::walk_from(600, 1.5) == AdaptiveR::kWarmup);
+  CHECK(AdaptiveR::walk_from(600, 1.1) == AdaptiveR::kWarmup);
+  // The calls of the test above, for an instance of 60 agents at w_so 2: no probe before the
+  // 60th expansion, then the same walk to r = 8.
   const int a8 = arm_of(8);
   AdaptiveR a;
   int first_probe = -1, expansions_then = -1;
@@ -106,7 +112,7 @@ TEST_CASE("adaptive r: the walk waits for as many CT expansions as the instance 
     w.ll_nodes = 20000 + 300 * call;
     w.root_conflicts = 400;
     w.fewest_conflicts = 400 - call;
-    w.agents = 60;
+    w.walk_from = AdaptiveR::walk_from(60, 2);
     const int arm = a.choose(w);
     if (arm != AdaptiveR::kStartArm && first_probe < 0) {
       first_probe = call;
@@ -130,6 +136,24 @@ TEST_CASE("adaptive r: a solve with fewer CT expansions than agents is r = 5's r
   fixed.solve();
   REQUIRE(adapt.stats().hl_expanded < inst.agents());
   testing::require_same_run(adapt, fixed);
+}
+
+TEST_CASE("adaptive r: below w_so 2 the walk probes from the 8th CT expansion, with fewer expansions than agents",
+          "[adaptive][trace]") {
+  // The instance of the test above at w_so 1.5: more than kWarmup expansions, fewer than agents.
+  Instance inst = load_instance(testing::bench_map("random-32-32-20"), testing::bench_scen("random-32-32-20", 1), 100);
+  TraceData live;
+  TraceRecorder rec(TraceOptions{}, make_data_sink(live));
+  Solver s(inst, adaptive(HighLevel::EECBS, 1.5), &rec);
+  rec.begin(s);
+  s.solve();
+  rec.end(s);
+  REQUIRE(s.stats().status == Status::Solved);
+  REQUIRE(s.stats().hl_expanded > AdaptiveR::kWarmup);
+  REQUIRE(s.stats().hl_expanded < inst.agents());
+  std::set<double> used;
+  for (const TraceSearch& t : live.searches) used.insert(t.r);
+  CHECK(used.size() >= 2);  // it probed
 }
 
 TEST_CASE("adaptive r: a conflict's price holds the cascade (net conflicts resolved)", "[adaptive]") {
