@@ -8,7 +8,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 runs="$root/docs/results/adaptive-r/runs"
 main=(check lowwso-check heldout lowwso-heldout heldout2 heldout3 heldout2b heldout4 lowwso-heldout2
       heldout5 scens3-10 lowwso-heldout3 pool2 lowwso-seeds-a lowwso-seeds-b lowwso-restart even even-small lowwso-even
-      even2 lowwso-even2 counts lowwso-counts fresh lowwso-fresh)
+      even2 lowwso-even2 counts lowwso-counts fresh lowwso-fresh fresh2 lowwso-fresh2)
 reps=(check heldout3 heldout2b heldout4 heldout5 scens3-10 pool2 even)
 csvs=() repeats=()
 for s in "${main[@]}"; do
@@ -47,6 +47,10 @@ if have even even2; then
 fi
 if have lowwso-even lowwso-even2; then
   pools+=(--pool "the rule of d8883d3 below w_so 2, even scens 3-25=adaptive-r-lowwso-even,adaptive-r-lowwso-even2")
+fi
+# The wait at w_so 2 (b1e0d48's rule there, 4266408's the same) on every fresh scen.
+if have fresh fresh2; then
+  pools+=(--pool "the wait at w_so 2 (b1e0d48, 4266408), fresh scens 1-10=adaptive-r-fresh,adaptive-r-fresh2")
 fi
 exec "$root/bench/bench" report "${csvs[@]}" ${repeats:+--repeats "${repeats[@]}"} "${pools[@]}" \
   --out "$root/docs/results/adaptive-r" --preamble "$root/docs/results/adaptive-r/preamble.md" --title "Adaptive r" "$@"

@@ -26,6 +26,16 @@ SolverOptions adaptive(HighLevel hl, double w, double wh = 8) {
   return o;
 }
 
+// Solves with a live trace into `into`; the solve's stats.
+Stats traced(const Instance& inst, const SolverOptions& o, TraceData& into) {
+  TraceRecorder rec(TraceOptions{}, make_data_sink(into));
+  Solver s(inst, o, &rec);
+  rec.begin(s);
+  s.solve();
+  rec.end(s);
+  return s.stats();
+}
+
 bool on_ladder(double r) {
   for (double x : AdaptiveR::kLadder)
     if (r == x) return true;
@@ -143,14 +153,10 @@ TEST_CASE("adaptive r: below w_so 2 the walk probes from the 8th CT expansion, w
   // The instance of the test above at w_so 1.5: more than kWarmup expansions, fewer than agents.
   Instance inst = load_instance(testing::bench_map("random-32-32-20"), testing::bench_scen("random-32-32-20", 1), 100);
   TraceData live;
-  TraceRecorder rec(TraceOptions{}, make_data_sink(live));
-  Solver s(inst, adaptive(HighLevel::EECBS, 1.5), &rec);
-  rec.begin(s);
-  s.solve();
-  rec.end(s);
-  REQUIRE(s.stats().status == Status::Solved);
-  REQUIRE(s.stats().hl_expanded > AdaptiveR::kWarmup);
-  REQUIRE(s.stats().hl_expanded < inst.agents());
+  const Stats st = traced(inst, adaptive(HighLevel::EECBS, 1.5), live);
+  REQUIRE(st.status == Status::Solved);
+  REQUIRE(st.hl_expanded > AdaptiveR::kWarmup);
+  REQUIRE(st.hl_expanded < inst.agents());
   std::set<double> used;
   for (const TraceSearch& t : live.searches) used.insert(t.r);
   CHECK(used.size() >= 2);  // it probed
@@ -259,13 +265,7 @@ TEST_CASE("adaptive r: the trace records each search's r, file and live, and rou
     rec.end(s);
     st = s.stats();
   }
-  {
-    TraceRecorder rec(TraceOptions{}, make_data_sink(live));
-    Solver s(inst, o, &rec);
-    rec.begin(s);
-    s.solve();
-    rec.end(s);
-  }
+  traced(inst, o, live);
   REQUIRE(st.status == Status::Solved);
   const TraceData file = read_trace(to.path);
   std::ostringstream out;
@@ -291,13 +291,8 @@ TEST_CASE("adaptive r: the trace records each search's r, file and live, and rou
   // a fixed-r wf run records that r on every search; focal runs record none
   TraceData fixed, focal;
   for (auto [opt, data] : {std::pair{testing::options(HighLevel::EECBS, LowLevelKind::WF, 2, 5, 8), &fixed},
-                           std::pair{testing::options(HighLevel::EECBS, LowLevelKind::Focal, 2), &focal}}) {
-    TraceRecorder rec(TraceOptions{}, make_data_sink(*data));
-    Solver s(inst, opt, &rec);
-    rec.begin(s);
-    s.solve();
-    rec.end(s);
-  }
+                           std::pair{testing::options(HighLevel::EECBS, LowLevelKind::Focal, 2), &focal}})
+    traced(inst, opt, *data);
   for (const TraceSearch& s : fixed.searches) REQUIRE((s.r == 5 && s.w_h == 8));
   for (const TraceSearch& s : focal.searches) REQUIRE((std::isnan(s.r) && std::isnan(s.w_h)));
 }
@@ -331,13 +326,9 @@ TEST_CASE("adaptive r: w_h is the user's from w_so 2 on and falls towards 1 belo
   CHECK(AdaptiveR::w_h_for(1, 1.5) == 1);
   Instance inst = load_instance(testing::bench_map("random-32-32-20"), testing::bench_scen("random-32-32-20", 1), 60);
   TraceData d;
-  TraceRecorder rec(TraceOptions{}, make_data_sink(d));
-  Solver s(inst, adaptive(HighLevel::EECBS, 1.5), &rec);
-  rec.begin(s);
-  s.solve();
-  rec.end(s);
-  REQUIRE(s.stats().status == Status::Solved);
-  REQUIRE(static_cast<int64_t>(d.searches.size()) == s.stats().ll_calls);
+  const Stats st = traced(inst, adaptive(HighLevel::EECBS, 1.5), d);
+  REQUIRE(st.status == Status::Solved);
+  REQUIRE(static_cast<int64_t>(d.searches.size()) == st.ll_calls);
   // the root's searches run with w_h_for; a CT node's with that scaled by its slack, in [1, 2.75]
   int scaled = 0;
   for (const TraceSearch& x : d.searches) {
