@@ -34,8 +34,10 @@
 // samples are discarded and the other neighbour is probed.
 //
 // When the high level first leaves FOCAL (a node chosen from OPEN or CLEANUP: the greedy paths
-// spent the budget), the solve starts again from a new root planned at r = inf, w_h = 1, as
-// EECBS plans (Search::restart, solver.cpp).
+// spent the budget), or when the CT has expanded restart_after(agents) nodes, kRestartPerAgent
+// per agent (a solve that long is in the heavy tail of its course: the course, not the next r,
+// is what failed), the solve starts again from a new root planned at r = inf, w_h = 1, as
+// EECBS plans (Search::restart, solver.cpp); once per solve.
 //
 // r only reorders FOCAL, so the w_so bound holds whatever r is picked. No clock and no
 // randomness: the same solve makes the same choices. Fixed-size state, no allocation.
@@ -55,6 +57,7 @@ class AdaptiveR {
   static constexpr int kExplorePeriod = 8;  // then every 8th call tries a neighbour
   static constexpr int kSamples = 8;        // a neighbour's samples before it is judged
   static constexpr double kMargin = 0.1;    // it must be 10% cheaper to be taken
+  static constexpr int kRestartPerAgent = 10;  // CT expansions per agent before the restart, at most
 
   struct Work {                    // the solve so far
     int64_t ct_expanded = 0;       // CT expansions
@@ -68,6 +71,8 @@ class AdaptiveR {
   static int64_t walk_from(int64_t agents, double w_so) {
     return w_so >= 2 ? std::max<int64_t>(kWarmup, agents) : kWarmup;
   }
+  // The CT expansions after which the solve starts again as EECBS, if it has not yet.
+  static int64_t restart_after(int64_t agents) { return kRestartPerAgent * std::max<int64_t>(kWarmup, agents); }
   // The arm (index into kLadder) for the next planning search.
   int choose(const Work& w);
   // The search run with `arm` found a path: `expanded` pops, `conflicts` left, for an agent

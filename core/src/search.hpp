@@ -78,8 +78,8 @@ class Search {
   void step_root();
   void step_search();
   // --r adaptive: the high level has left FOCAL (the greedy paths spent the suboptimality
-  // budget); the search starts again from a new root planned as EECBS plans (r = inf,
-  // w_h = 1). Once per solve.
+  // budget) or the CT has expanded AdaptiveR::restart_after(agents) nodes; the search starts
+  // again from a new root planned as EECBS plans (r = inf, w_h = 1). Once per solve.
   bool restart_due(Queue q) const;
   void restart();
   void finish(Status s);

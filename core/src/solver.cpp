@@ -230,7 +230,8 @@ void Search::step_root() {
 }
 
 bool Search::restart_due(Queue q) const {
-  return opt_.policy.r_adaptive && !restarted_ && (q == Queue::Open || q == Queue::Cleanup);
+  return opt_.policy.r_adaptive && !restarted_ &&
+         (q == Queue::Open || q == Queue::Cleanup || stats_.hl_expanded >= AdaptiveR::restart_after(inst_.agents()));
 }
 
 void Search::restart() {

@@ -53,7 +53,7 @@ std::string stats_line(const Stats& s) {
   if (s.cost >= 0 && s.lb > 0) r << " cost/lb=" << num(s.lb_ratio());
   r << " runtime=" << num(s.runtime_s) << "s hl_expanded=" << s.hl_expanded << " hl_generated=" << s.hl_generated
     << " ll_calls=" << s.ll_calls << " ll_expanded=" << s.ll_expanded << " bypasses=" << s.bypasses;
-  if (s.restart_at >= 0) r << " restart_at=" << s.restart_at;  // --r adaptive left FOCAL and began again
+  if (s.restart_at >= 0) r << " restart_at=" << s.restart_at;  // --r adaptive began again (left FOCAL, or 10 expansions per agent)
   return r.str();
 }
 

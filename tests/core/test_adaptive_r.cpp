@@ -404,3 +404,19 @@ TEST_CASE("adaptive r: once the high level leaves FOCAL the search starts again 
   CHECK(st.cost == e.cost);
   CHECK(st.lb >= e.lb);
 }
+
+TEST_CASE("adaptive r: a solve that reaches 10 CT expansions per agent in FOCAL starts again as EECBS",
+          "[adaptive]") {
+  CHECK(AdaptiveR::restart_after(250) == 2500);
+  CHECK(AdaptiveR::restart_after(3) == 10 * AdaptiveR::kWarmup);
+  // den312d random-12, 250 agents, w_so 1.1, w_h 8: the first tree stays in FOCAL past 2,500
+  // expansions (without the restart it solves after 10,943; EECBS after 713). Found by a scan
+  // of committed sweep rows (docs/solver.md, "Fourteenth session").
+  Instance inst = load_instance(testing::bench_map("den312d"), testing::bench_scen("den312d", 12), 250);
+  const Stats st = testing::solve_checked(inst, adaptive(HighLevel::EECBS, 1.1));  // valid, cost <= w_so * LB
+  REQUIRE(st.restart_at >= AdaptiveR::restart_after(inst.agents()));
+  REQUIRE(st.restart_at <= AdaptiveR::restart_after(inst.agents()) + 1);  // or one in-place bypass later
+  const Stats e = testing::solve_checked(inst, testing::options(HighLevel::EECBS, LowLevelKind::Focal, 1.1));
+  CHECK(st.hl_expanded - st.restart_at == e.hl_expanded);  // the second tree is EECBS's run
+  CHECK(st.cost == e.cost);
+}

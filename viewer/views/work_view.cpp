@@ -64,7 +64,7 @@ void plot_row(Run& run, ImVec2 cell, const WorkPlot& left, const std::function<v
 
 }  // namespace
 
-// --r adaptive's restart (the high level left FOCAL; a new root planned at r = inf, w_h = 1)
+// --r adaptive's restart (the high level left FOCAL, or the CT reached 10 expansions per agent; a new root planned at r = inf, w_h = 1)
 constexpr ImU32 kRestartColor = IM_COL32(255, 110, 200, 255);
 
 void draw_work_view(Run& run) {

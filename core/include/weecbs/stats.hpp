@@ -28,7 +28,8 @@ struct Stats {
   int64_t target_splits = 0, corridor_splits = 0, rectangle_splits = 0;
   int64_t from_cleanup = 0, from_open = 0, from_focal = 0;
   // --r adaptive: the CT expansions before the search started again from a new root, planned
-  // at r = inf and w_h = 1, when the high level first left FOCAL (-1: it did not).
+  // at r = inf and w_h = 1, when the high level first left FOCAL or the CT reached 10
+  // expansions per agent (-1: it did not).
   int64_t restart_at = -1;
   double lb_ratio() const { return lb > 0 && cost >= 0 ? static_cast<double>(cost) / static_cast<double>(lb) : 0; }
 };
