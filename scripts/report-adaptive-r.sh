@@ -8,7 +8,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 runs="$root/docs/results/adaptive-r/runs"
 main=(check lowwso-check heldout lowwso-heldout heldout2 heldout3 heldout2b heldout4 lowwso-heldout2
       heldout5 scens3-10 lowwso-heldout3 pool2 lowwso-seeds-a lowwso-seeds-b lowwso-restart even even-small lowwso-even
-      even2 lowwso-even2 counts lowwso-counts fresh lowwso-fresh fresh2 lowwso-fresh2)
+      even2 lowwso-even2 counts lowwso-counts fresh lowwso-fresh fresh2 lowwso-fresh2 fresh3 lowwso-fresh3)
 reps=(check heldout3 heldout2b heldout4 heldout5 scens3-10 pool2 even)
 csvs=() repeats=()
 for s in "${main[@]}"; do
