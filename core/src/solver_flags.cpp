@@ -67,7 +67,8 @@ const SolverFlag kFlags[] = {
     {"--r", nullptr, V, FlagValue::Number, "R|adaptive",
      "relative conflict weight for wf (number >= 0 or inf; default inf); adaptive:\nthe solver picks r per low-level "
      "search, and a w_h nearer 1 as a CT node spends its budget\n(below w_so 2 from the root on, from 2 on in its "
-     "last quarter; docs/solver.md)",
+     "last quarter); once it starts again as EECBS\nwhen the high level leaves FOCAL or the CT reaches 10 expansions "
+     "per agent (docs/solver.md)",
      [](F& f, S flag, S v) {
        if (v == "adaptive") {
          f.options.policy.r_adaptive = true;
